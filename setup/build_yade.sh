@@ -3,7 +3,8 @@
 #   cache:  ${COHESIVE_CACHE:-~/.cache/cohesive-flows}/yade-<version>-<config hash>/{build,install}
 #   source: $YADE_SOURCE_DIR (a source tree), or $YADE_SOURCE_TARBALL (a tarball), or
 #           Debian's source archive (trixie), checked against the sha256 in setup/yade.env.
-# Prints the install prefix on its last line. A valid cache (install/.complete) returns at once.
+# Prints the install prefix on its last line. A valid cache (install/.complete) returns at once;
+# with --check, a missing one is an error instead of a build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/yade.env"
@@ -13,6 +14,9 @@ key="yade-$YADE_VERSION-$(printf '%s\n' "$YADE_CMAKE_FLAGS" "$YADE_PYTHON" "${YA
 dir="$cache_root/$key"
 if [ -f "$dir/install/.complete" ]; then
   echo "$dir/install"; exit 0
+fi
+if [ "${1:-}" = "--check" ]; then  # report a missing cache instead of building
+  echo "no valid YADE build in $dir: run 'make setup'" >&2; exit 1
 fi
 mkdir -p "$cache_root/src" "$dir"
 
@@ -66,7 +70,6 @@ cmake -S "$src" -B "$dir/build" $YADE_CMAKE_FLAGS \
   -DPYTHON_VERSION=3.11 -DUSER_DEFINED_PYTHON_EX="$YADE_PYTHON" -DPYTHON_EXECUTABLE="$YADE_PYTHON" >&2
 cmake --build "$dir/build" -j "$jobs" >&2
 cmake --install "$dir/build" >&2
-echo "$(( $(date +%s) - start ))" > "$dir/install/.build_seconds"
 touch "$dir/install/.complete"
 log "built in $(( $(date +%s) - start )) s"
 echo "$dir/install"

@@ -1,0 +1,99 @@
+#include "CohesiveTensile.hpp"
+#include "cohesive_tensile_kernel.h"
+
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+#include <lib/high-precision/Constants.hpp>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace yade {
+
+YADE_PLUGIN((CohesiveTensileMat)(CohesiveTensilePhys)(Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys)(
+        Law2_ScGeom_CohesiveTensilePhys_Basic));
+
+namespace {
+	void require(bool ok, const char* name, Real value, const char* range)
+	{
+		if (ok) return;
+		std::ostringstream msg;
+		msg << "CohesiveTensileMat." << name << " = " << value << " is out of range: must be " << range;
+		throw std::invalid_argument(msg.str());
+	}
+}
+
+void CohesiveTensileMat::validate() const
+{
+	// Written as !(x <op> bound) where NaN must fail too.
+	require(kn > 0 && std::isfinite(kn), "kn", kn, "finite and > 0");
+	require(ktOverKn >= 0 && std::isfinite(ktOverKn), "ktOverKn", ktOverKn, ">= 0");
+	require(frictionCoeff >= 0 && std::isfinite(frictionCoeff), "frictionCoeff", frictionCoeff, ">= 0");
+	require(restitution > 0 && restitution <= 1, "restitution", restitution, "in (0, 1]");
+	require(pullOff >= 0 && std::isfinite(pullOff), "pullOff", pullOff, ">= 0");
+	require(density > 0 && std::isfinite(density), "density", density, "finite and > 0");
+}
+
+namespace {
+	// Mass of a body for the reduced mass; a non-dynamic body counts as infinite.
+	double massForCollision(Body::id_t id, Scene* scene)
+	{
+		const shared_ptr<Body>& b = Body::byId(id, scene);
+		return b->isDynamic() ? double(b->state->mass) : INFINITY;
+	}
+}
+
+void Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys::go(
+        const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I)
+{
+	if (I->phys) return;
+	const auto* a = static_cast<const CohesiveTensileMat*>(m1.get());
+	const auto* b = static_cast<const CohesiveTensileMat*>(m2.get());
+	auto        phys = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
+
+	phys->kn            = (a == b) ? a->kn : 2 * a->kn * b->kn / (a->kn + b->kn);
+	phys->ks            = math::min(a->ktOverKn, b->ktOverKn) * phys->kn;
+	phys->frictionCoeff = math::min(a->frictionCoeff, b->frictionCoeff);
+	phys->pullOff       = math::min(a->pullOff, b->pullOff);
+	const double mstar  = cohesive_tensile::reduced_mass(massForCollision(I->getId1(), scene), massForCollision(I->getId2(), scene));
+	// Two fixed bodies never move relative to each other: no damping is needed (and m* is undefined).
+	phys->zeta = std::isnan(mstar) ? 0.0 : cohesive_tensile::damping_from_restitution(math::min(a->restitution, b->restitution), phys->kn, mstar);
+	I->phys    = phys;
+}
+
+bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
+{
+	auto*      geom = static_cast<ScGeom*>(ig.get());
+	auto*      phys = static_cast<CohesiveTensilePhys*>(ip.get());
+	const Real h    = geom->penetrationDepth;
+	if (!(h > 0)) return false; // the contact ends: no force at a distance
+
+	const Body::id_t id1 = I->getId1(), id2 = I->getId2();
+	const State*     s1  = Body::byId(id1, scene)->state.get();
+	const State*     s2  = Body::byId(id2, scene)->state.get();
+	const Vector3r&  n   = geom->normal; // from 1 to 2
+	// Normal relative velocity; rotations add nothing along n for spheres. Across a periodic boundary the
+	// image of body 2 moves with the cell's shift velocity (nonzero in a sheared cell).
+	Vector3r relVel = s2->vel - s1->vel;
+	if (scene->isPeriodic) relVel += scene->cell->intrShiftVel(I->cellDist);
+	const Real hdot = -relVel.dot(n);
+
+	const Real N             = cohesive_tensile::normal_force(phys->kn, phys->zeta, phys->pullOff, h, hdot);
+	phys->elasticNormalForce = cohesive_tensile::elastic_normal_force(phys->kn, h);
+	phys->totalNormalForce   = N;
+	phys->isAttractive       = N < 0;
+	phys->normalForce        = N * n;
+
+	Vector3r& T = geom->rotate(phys->shearForce); // keep T in the contact plane as it turns
+	T -= phys->ks * geom->shearIncrement();
+	T *= cohesive_tensile::coulomb_scale(T.squaredNorm(), cohesive_tensile::coulomb_limit(phys->frictionCoeff, phys->kn, h));
+
+	const Vector3r f1 = -phys->normalForce - T; // force on body 1
+	scene->forces.addForce(id1, f1);
+	scene->forces.addForce(id2, -f1);
+	scene->forces.addTorque(id1, (geom->radius1 - 0.5 * h) * n.cross(f1));
+	scene->forces.addTorque(id2, (geom->radius2 - 0.5 * h) * n.cross(f1));
+	return true;
+}
+
+} // namespace yade

@@ -1,0 +1,80 @@
+// The contact law of Rognon, Chevoir, Naaim & Roux (CFM 2007), eq. 1 and the paragraph after it,
+// as pure functions of scalars: no YADE types, so it can be tested on its own
+// (tests/kernel/test_kernel.cpp) and the YADE classes only translate.
+//
+//   N = kn h + zeta hdot - sqrt(4 kn Nc h)   for h > 0 (no force at a distance)
+//   T = kt delta,  |T| <= mu kn h            (Coulomb bound on the elastic part only)
+//
+// h is the overlap, hdot its rate, Nc the pull-off force (largest attraction, reached at h = Nc/kn).
+#pragma once
+
+#include <cmath>
+
+namespace cohesive_tensile {
+
+constexpr double pi = 3.14159265358979323846;
+
+// Reduced mass of a pair; a non-positive or infinite mass stands for a fixed body (infinite mass).
+inline double reduced_mass(double m1, double m2)
+{
+	const bool fixed1 = !(m1 > 0) || std::isinf(m1);
+	const bool fixed2 = !(m2 > 0) || std::isinf(m2);
+	if (fixed1 && fixed2) return std::nan("");
+	if (fixed1) return m2;
+	if (fixed2) return m1;
+	return m1 * m2 / (m1 + m2);
+}
+
+// Viscous coefficient giving restitution e in a binary cohesionless collision of reduced mass m*:
+// the overlap obeys m* h'' + zeta h' + kn h = 0 until h returns to 0, so
+// e = exp(-pi g / w), g = zeta/(2 m*), w = sqrt(kn/m* - g^2), hence
+// zeta = 2 sqrt(m* kn) (-ln e) / sqrt(pi^2 + ln^2 e).
+// The paper prints sqrt(2 m kn)(-2 ln e)/sqrt(pi^2 + ln^2 e) for equal masses (m* = m/2): twice this
+// value: for e = 0.1 that is 1.18 times the critical damping, an overdamped contact whose overlap
+// never returns to zero, i.e. no rebound at all (see README).
+inline double damping_from_restitution(double e, double kn, double mstar)
+{
+	const double l = std::log(e);
+	return 2.0 * std::sqrt(mstar * kn) * (-l) / std::sqrt(pi * pi + l * l);
+}
+
+// Inverse of the above: the restitution coefficient a given zeta produces (zeta below critical).
+inline double restitution_from_damping(double zeta, double kn, double mstar)
+{
+	const double g = zeta / (2.0 * mstar);
+	const double w = std::sqrt(kn / mstar - g * g);
+	return std::exp(-pi * g / w);
+}
+
+// Duration of a binary cohesionless collision: half a period of the damped oscillator.
+inline double contact_duration(double zeta, double kn, double mstar)
+{
+	const double g = zeta / (2.0 * mstar);
+	return pi / std::sqrt(kn / mstar - g * g);
+}
+
+inline double elastic_normal_force(double kn, double h) { return kn * h; }
+
+// The attractive term sqrt(4 kn Nc h); it has its largest net effect, N = -Nc, at h = Nc/kn.
+inline double cohesive_attraction(double kn, double pullOff, double h) { return std::sqrt(4.0 * kn * pullOff * h); }
+
+// Total normal force, positive when repulsive. Zero at a distance (h <= 0). The viscous term is not
+// clipped: a cohesionless contact may pull at the end of a collision, as the restitution formula assumes.
+inline double normal_force(double kn, double zeta, double pullOff, double h, double hdot)
+{
+	if (!(h > 0)) return 0.0;
+	return elastic_normal_force(kn, h) + zeta * hdot - cohesive_attraction(kn, pullOff, h);
+}
+
+// Largest tangential force: the Coulomb bound on the elastic part of the normal force only, so a
+// contact at total N = 0 (h = 4 Nc/kn) still carries |T| = 4 mu Nc.
+inline double coulomb_limit(double mu, double kn, double h) { return h > 0 ? mu * kn * h : 0.0; }
+
+// Factor that brings a trial tangential force of squared norm t2 back onto the Coulomb bound (1 if inside).
+inline double coulomb_scale(double t2, double limit)
+{
+	if (t2 <= limit * limit) return 1.0;
+	return limit / std::sqrt(t2);
+}
+
+} // namespace cohesive_tensile

@@ -1,0 +1,102 @@
+// Tests of the pure force kernel, without YADE: each checks a number against theory.
+#include "cohesive_tensile_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ct = cohesive_tensile;
+
+namespace {
+
+// Integrates a binary cohesionless head-on collision, m* h'' = -N(h, h'), with classical RK4 at a
+// step far below the contact time, and returns (restitution, duration).
+std::pair<double, double> integrate_collision(double kn, double zeta, double mstar)
+{
+	const double v0 = 1.0;
+	const double dt = ct::contact_duration(zeta, kn, mstar) / 20000.0;
+	auto acc = [&](double h, double hd) { return -(kn * h + zeta * hd) / mstar; };
+	double h = 0, hd = v0, t = 0;
+	while (true) {
+		const double k1h = hd, k1v = acc(h, hd);
+		const double k2h = hd + 0.5 * dt * k1v, k2v = acc(h + 0.5 * dt * k1h, hd + 0.5 * dt * k1v);
+		const double k3h = hd + 0.5 * dt * k2v, k3v = acc(h + 0.5 * dt * k2h, hd + 0.5 * dt * k2v);
+		const double k4h = hd + dt * k3v, k4v = acc(h + dt * k3h, hd + dt * k3v);
+		const double hn = h + dt / 6 * (k1h + 2 * k2h + 2 * k3h + k4h);
+		const double hdn = hd + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+		if (hn <= 0 && t > 0) {
+			const double f = h / (h - hn); // linear interpolation of the crossing
+			return {-(hd + f * (hdn - hd)) / v0, t + f * dt};
+		}
+		h = hn, hd = hdn, t += dt;
+	}
+}
+
+} // namespace
+
+TEST(Kernel, DampingFromRestitutionRoundTrips)
+{
+	for (double e : {0.05, 0.1, 0.5, 0.9, 0.999}) {
+		const double zeta = ct::damping_from_restitution(e, 1e4, 0.37);
+		EXPECT_NEAR(ct::restitution_from_damping(zeta, 1e4, 0.37), e, 1e-12 * e) << "e=" << e;
+	}
+	EXPECT_EQ(ct::damping_from_restitution(1.0, 1e4, 0.5), 0.0);
+}
+
+TEST(Kernel, IntegratedCollisionReboundsWithRestitutionE)
+{
+	// The formula comes from the ODE; check it against the ODE integrated independently, 1e-6.
+	for (double e : {0.1, 0.5, 0.9}) {
+		for (double mstar : {0.5, 0.8 * 0.8 * 1.2 * 1.2 / (0.8 * 0.8 + 1.2 * 1.2)}) {
+			const double kn = 1e4, zeta = ct::damping_from_restitution(e, kn, mstar);
+			auto [e_meas, tc_meas] = integrate_collision(kn, zeta, mstar);
+			EXPECT_NEAR(e_meas, e, 1e-6) << "e=" << e << " m*=" << mstar;
+			EXPECT_NEAR(tc_meas, ct::contact_duration(zeta, kn, mstar), 1e-6 * tc_meas);
+		}
+	}
+}
+
+TEST(Kernel, PaperPrintedDampingIsOverdampedAtE01)
+{
+	// The paper's zeta = sqrt(2 m kn)(-2 ln e)/sqrt(pi^2+ln^2 e), equal masses (m* = m/2), is twice ours;
+	// at e = 0.1 it exceeds the critical value 2 sqrt(m* kn): no rebound, so it cannot mean e = 0.1.
+	const double m = 1, kn = 1e4, e = 0.1, l = std::log(e);
+	const double paper = std::sqrt(2 * m * kn) * (-2 * l) / std::sqrt(ct::pi * ct::pi + l * l);
+	EXPECT_NEAR(paper, 2 * ct::damping_from_restitution(e, kn, m / 2), 1e-9 * paper);
+	EXPECT_GT(paper / (2 * std::sqrt(m / 2 * kn)), 1.0);
+}
+
+TEST(Kernel, PullOffIsLargestAttractionAtHEqualsNcOverKn)
+{
+	const double kn = 1e4, Nc = 30;
+	EXPECT_NEAR(ct::normal_force(kn, 0, Nc, Nc / kn, 0), -Nc, 1e-12 * Nc);
+	double fmin = 0;
+	for (int i = 1; i < 100000; ++i) fmin = std::min(fmin, ct::normal_force(kn, 0, Nc, i * 1e-7, 0));
+	EXPECT_NEAR(fmin, -Nc, 1e-6 * Nc);
+	EXPECT_NEAR(ct::normal_force(kn, 0, Nc, 4 * Nc / kn, 0), 0.0, 1e-12 * Nc);
+	EXPECT_EQ(ct::normal_force(kn, 0, Nc, 0.0, -3.0), 0.0);
+	EXPECT_EQ(ct::normal_force(kn, 5, Nc, -1e-3, 1.0), 0.0);
+}
+
+TEST(Kernel, ViscousTermIsNotClipped)
+{
+	// Cohesionless, separating fast at small overlap: the total normal force pulls.
+	EXPECT_LT(ct::normal_force(1e4, 10, 0, 1e-6, -1.0), 0.0);
+}
+
+TEST(Kernel, CoulombBoundUsesElasticPartOnly)
+{
+	const double kn = 1e4, Nc = 2, mu = 0.4, h = 4 * Nc / kn;
+	EXPECT_NEAR(ct::coulomb_limit(mu, kn, h), 4 * mu * Nc, 1e-12);
+	EXPECT_EQ(ct::coulomb_limit(mu, kn, 0), 0.0);
+	EXPECT_EQ(ct::coulomb_scale(0.5 * 0.5, 1.0), 1.0);
+	EXPECT_NEAR(ct::coulomb_scale(4.0, 1.0), 0.5, 1e-15);
+}
+
+TEST(Kernel, ReducedMassTreatsFixedBodyAsInfinite)
+{
+	EXPECT_DOUBLE_EQ(ct::reduced_mass(1, 1), 0.5);
+	EXPECT_DOUBLE_EQ(ct::reduced_mass(2, 0), 2.0);
+	EXPECT_DOUBLE_EQ(ct::reduced_mass(INFINITY, 3), 3.0);
+	EXPECT_TRUE(std::isnan(ct::reduced_mass(0, 0)));
+}

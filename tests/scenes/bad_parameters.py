@@ -1,0 +1,24 @@
+# Each bad material parameter must raise ValueError naming it and its allowed range, at construction
+# and on assignment, before any step.
+import json
+import sys
+
+from yade.wrapper import CohesiveTensileMat
+
+cases = json.loads(sys.argv[1])
+out = []
+for name, value in cases:
+    messages = []
+    try:
+        CohesiveTensileMat(**{name: value})
+        messages.append(None)
+    except ValueError as err:
+        messages.append(str(err))
+    m = CohesiveTensileMat()
+    try:
+        setattr(m, name, value)
+        messages.append(None)
+    except ValueError as err:
+        messages.append(str(err))
+    out.append([name, value, messages])
+print('RESULT ' + json.dumps(out))

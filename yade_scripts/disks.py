@@ -1,0 +1,34 @@
+"""2D disks in YADE: spheres whose mass and inertia are those of disks, moving in the xy plane.
+
+YADE gives a sphere of radius r the mass (4/3) pi r^3 rho; a disk has the areal mass pi r^2 rho and
+the moment of inertia m r^2 / 2. Motion is blocked out of the plane (z, and rotations about x, y).
+With CohesiveTensileMat's default density 4/pi, a disk of diameter 1 has mass 1.
+"""
+import math
+
+from yade import utils
+from yade.wrapper import Vector3
+
+PLANE_BLOCKED_DOFS = 'zXY'
+
+
+def disk_mass(radius, density):
+    return density * math.pi * radius ** 2
+
+
+def disk_inertia(radius, mass):
+    return 0.5 * mass * radius ** 2
+
+
+def disk(center, radius, material, fixed=False, color=None):
+    """A disk of the given radius centred at (x, y) (z is set to 0), ready to be appended to O.bodies."""
+    x, y = center[0], center[1]
+    kwargs = {} if color is None else {'color': color}
+    b = utils.sphere(Vector3(x, y, 0), radius, material=material, fixed=fixed, **kwargs)
+    m = disk_mass(radius, material.density)
+    b.state.mass = m
+    i = disk_inertia(radius, m)
+    b.state.inertia = Vector3(i, i, i)
+    if not fixed:  # a fixed body keeps all its degrees of freedom blocked
+        b.state.blockedDOFs = PLANE_BLOCKED_DOFS
+    return b
