@@ -9,9 +9,10 @@ import sys
 import time
 
 from yade import O
+from yade.minieigenHP import Matrix3
 from yade.wrapper import (Bo1_Sphere_Aabb, CohesiveTensileMat, ForceResetter, FrictMat, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_FrictPhys,
-                          Law2_ScGeom_FrictPhys_CundallStrack, Matrix3, NewtonIntegrator)
+                          Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator)
 
 from contact_engines import cohesive_engines
 from disks import disk

@@ -76,7 +76,9 @@ bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr
 	// image of body 2 moves with the cell's shift velocity (nonzero in a sheared cell).
 	Vector3r relVel = s2->vel - s1->vel;
 	if (scene->isPeriodic) relVel += scene->cell->intrShiftVel(I->cellDist);
-	const Real hdot = -relVel.dot(n);
+	const Real hdotHalf = -relVel.dot(n);
+	const Real hdot     = cohesive_tensile::overlap_rate_now(hdotHalf, phys->prevHdot);
+	phys->prevHdot      = hdotHalf;
 
 	const Real N             = cohesive_tensile::normal_force(phys->kn, phys->zeta, phys->pullOff, h, hdot);
 	phys->elasticNormalForce = cohesive_tensile::elastic_normal_force(phys->kn, h);

@@ -17,7 +17,7 @@ public:
 	void validate() const;
 	void postLoad(CohesiveTensileMat&) { validate(); }
 	// clang-format off
-	YADE_CLASS_BASE_DOC_ATTRS_CTOR(CohesiveTensileMat, Material,
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(CohesiveTensileMat, Material,
 		"Material of the cohesive grains of Rognon, Chevoir, Naaim & Roux (CFM 2007): normal force "
 		"$N = k_n h + \\zeta \\dot h - \\sqrt{4 k_n N_c h}$, tangential force $T = k_t \\delta$ with "
 		"$|T| \\le \\mu k_n h$. Parameters are checked when set; bad values raise ValueError. "
@@ -27,7 +27,9 @@ public:
 		((Real, frictionCoeff, 0.4, Attr::triggerPostLoad, "Intergranular friction coefficient $\\mu$, >= 0."))
 		((Real, restitution, 0.1, Attr::triggerPostLoad, "Restitution coefficient $e$ of a binary cohesionless collision, in (0, 1]; sets $\\zeta$ per pair."))
 		((Real, pullOff, 0, Attr::triggerPostLoad, "Pull-off force $N_c$ (largest attraction of a contact), >= 0; 0 = cohesionless.")),
-		density = 4.0 / Mathr::PI; createIndex();
+		density = 4.0 / Mathr::PI; createIndex();,
+		.def("validate", &CohesiveTensileMat::validate, "Raise ValueError if a parameter is out of range (done automatically when "
+		     "one is set, except ``density``, an attribute of the base class).")
 	);
 	// clang-format on
 	REGISTER_CLASS_INDEX(CohesiveTensileMat, Material);
@@ -46,6 +48,7 @@ public:
 		((Real, zeta, 0, , "Viscous normal damping coefficient $\\zeta$ of this pair, from the restitution and the reduced mass."))
 		((Real, pullOff, 0, , "Pull-off force $N_c$ of this contact."))
 		((Real, frictionCoeff, 0, , "Friction coefficient $\\mu$ of this contact."))
+		((Real, prevHdot, NaN, Attr::readonly, "Overlap rate seen at the previous step (half a step behind the positions, as YADE's velocities), for the second-order estimate of the current rate; NaN on a new contact."))
 		((Real, elasticNormalForce, 0, Attr::readonly, "Elastic part $k_n h$ of the normal force (bounds the tangential force)."))
 		((Real, totalNormalForce, 0, Attr::readonly, "Total normal force $N$, signed, positive when repulsive."))
 		((bool, isAttractive, false, Attr::readonly, "Whether the contact currently pulls ($N < 0$).")),

@@ -53,6 +53,16 @@ inline double contact_duration(double zeta, double kn, double mstar)
 	return pi / std::sqrt(kn / mstar - g * g);
 }
 
+// Overlap rate at the current time from the leapfrog's half-step rates: YADE's velocities lag half a
+// step behind the positions, which makes the viscous force, and so e, first-order accurate only (e off
+// by 4 % at dt = t_c/50 for e = 0.1). Linear extrapolation from the last two half steps is second order
+// (e within 0.2 % at t_c/50). On the first step of a contact there is no history: use the lagged rate.
+inline double overlap_rate_now(double hdot_half, double prev_hdot_half)
+{
+	if (std::isnan(prev_hdot_half)) return hdot_half;
+	return 1.5 * hdot_half - 0.5 * prev_hdot_half;
+}
+
 inline double elastic_normal_force(double kn, double h) { return kn * h; }
 
 // The attractive term sqrt(4 kn Nc h); it has its largest net effect, N = -Nc, at h = Nc/kn.

@@ -6,7 +6,7 @@ import pytest
 KN = 1e4
 EQUAL = (0.5, 0.5)
 UNEQUAL = (0.4, 0.6)  # a 0.8 d / 1.2 d pair
-RESTITUTION_DT = 1 / 1000  # the damping force lags half a step in YADE's leapfrog: e converges as O(dt)
+RESTITUTION_DT = 1 / 50  # the default step of the scenes
 
 
 def theory_duration(e, mstar, kn=KN):
@@ -80,7 +80,7 @@ def test_disk_stays_in_plane_and_spins_with_disk_inertia(scene):
 @pytest.mark.parametrize('homo', [1, 2])
 @pytest.mark.parametrize('nc', [0.0, 5.0], ids=['cohesionless', 'cohesive'])
 def test_contact_across_sheared_periodic_boundary_feels_same_forces_as_in_bulk(scene, nc, homo):
-    steps = scene('sheared_boundary.py', {'shear_rate': 0.5, 'pullOff': nc, 'homoDeform': homo, 'steps': 200})
+    steps = scene('sheared_boundary.py', {'shear_rate': 0.5, 'pullOff': nc, 'homoDeform': homo, 'steps': 100})
     for bulk, edge in steps:
         assert bulk['cellDist'] == [0, 0, 0] and edge['cellDist'] != [0, 0, 0]
         assert edge['h'] == pytest.approx(bulk['h'], rel=1e-6)

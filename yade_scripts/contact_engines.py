@@ -1,9 +1,10 @@
 """The engine loop every scene of this project shares, and the time step that resolves a contact."""
 import math
 
+from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, ForceResetter, Ig2_Sphere_Sphere_ScGeom, InsertionSortCollider,
                           InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys,
-                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, Vector3)
+                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator)
 
 
 def contact_loop(label='contacts'):

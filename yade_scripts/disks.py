@@ -6,8 +6,8 @@ With CohesiveTensileMat's default density 4/pi, a disk of diameter 1 has mass 1.
 """
 import math
 
-from yade import utils
-from yade.wrapper import Vector3
+from yade import O, utils
+from yade.minieigenHP import Vector3
 
 PLANE_BLOCKED_DOFS = 'zXY'
 
@@ -21,7 +21,12 @@ def disk_inertia(radius, mass):
 
 
 def disk(center, radius, material, fixed=False, color=None):
-    """A disk of the given radius centred at (x, y) (z is set to 0), ready to be appended to O.bodies."""
+    """A disk of the given radius centred at (x, y) (z is set to 0), ready to be appended to O.bodies.
+    material: a CohesiveTensileMat or the id of one in O.materials."""
+    if isinstance(material, int):
+        material = O.materials[material]
+    if hasattr(material, 'validate'):
+        material.validate()  # the disk's mass needs a valid density
     x, y = center[0], center[1]
     kwargs = {} if color is None else {'color': color}
     b = utils.sphere(Vector3(x, y, 0), radius, material=material, fixed=fixed, **kwargs)

@@ -56,6 +56,41 @@ TEST(Kernel, IntegratedCollisionReboundsWithRestitutionE)
 	}
 }
 
+// The same collision with YADE's leapfrog (velocities half a step behind positions), the viscous force
+// taking the overlap rate from overlap_rate_now(); returns the restitution.
+namespace {
+double leapfrog_restitution(double e, double dt_over_tc, bool extrapolate)
+{
+	const double kn = 1e4, mstar = 0.5, zeta = ct::damping_from_restitution(e, kn, mstar);
+	const double dt = dt_over_tc * ct::contact_duration(zeta, kn, mstar);
+	double h = -0.3 * dt, v = 1.0, prev = NAN;
+	for (bool touched = false;;) {
+		double force = 0;
+		if (h > 0) {
+			touched = true;
+			force = ct::normal_force(kn, zeta, 0, h, extrapolate ? ct::overlap_rate_now(v, prev) : v);
+			prev = v;
+		} else if (touched)
+			return -v;
+		v -= force / mstar * dt;
+		h += v * dt;
+	}
+}
+} // namespace
+
+TEST(Kernel, ExtrapolatedOverlapRateGivesRestitutionAtDefaultStep)
+{
+	for (double e : {0.1, 0.5, 0.9}) {
+		EXPECT_NEAR(leapfrog_restitution(e, 1.0 / 50, true), e, 2e-3 * e) << "e=" << e;
+		// second order: halving dt divides the error by about 4
+		const double err50 = std::abs(leapfrog_restitution(e, 1.0 / 50, true) - e);
+		const double err100 = std::abs(leapfrog_restitution(e, 1.0 / 100, true) - e);
+		EXPECT_GT(err50 / err100, 3.0) << "e=" << e;
+	}
+	// without it (the lagged rate alone) e = 0.1 is 4 % off at t_c/50
+	EXPECT_GT(std::abs(leapfrog_restitution(0.1, 1.0 / 50, false) - 0.1), 0.03 * 0.1);
+}
+
 TEST(Kernel, PaperPrintedDampingIsOverdampedAtE01)
 {
 	// The paper's zeta = sqrt(2 m kn)(-2 ln e)/sqrt(pi^2+ln^2 e), equal masses (m* = m/2), is twice ours;

@@ -1,5 +1,5 @@
 # Each bad material parameter must raise ValueError naming it and its allowed range, at construction
-# and on assignment, before any step.
+# and on assignment (density, a base-class attribute, by validate()), before any step.
 import json
 import sys
 
@@ -17,6 +17,7 @@ for name, value in cases:
     m = CohesiveTensileMat()
     try:
         setattr(m, name, value)
+        m.validate()  # density belongs to the base class: checked by validate(), which disk() calls
         messages.append(None)
     except ValueError as err:
         messages.append(str(err))

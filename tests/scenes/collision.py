@@ -3,7 +3,8 @@ import json
 import sys
 
 from yade import O
-from yade.wrapper import CohesiveTensileMat, Vector3
+from yade.wrapper import CohesiveTensileMat
+from yade.minieigenHP import Vector3
 
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
@@ -31,14 +32,14 @@ def touching():
 k0 = kinetic()
 # Times of first and last step with overlap; the touch lies between two steps, interpolate on the gap.
 while not touching():
-    O.run(1, True)
+    O.step()
     assert O.iter < 10 * gap / v / O.dt + 10, 'disks never met'
 i = O.interactions.all()[0]
 t_start = O.time - i.geom.penetrationDepth / v  # overlap grows at v at first contact
 zeta = i.phys.zeta
 while touching():
     h_last, t_last = i.geom.penetrationDepth, O.time
-    O.run(1, True)
+    O.step()
 vrel_after = O.bodies[b2].state.vel[0] - O.bodies[b1].state.vel[0]
 t_end = t_last + h_last / vrel_after  # separating at vrel_after
 print('RESULT ' + json.dumps({

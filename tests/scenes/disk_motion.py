@@ -4,7 +4,8 @@ import json
 import sys
 
 from yade import O
-from yade.wrapper import CohesiveTensileMat, Vector3
+from yade.wrapper import CohesiveTensileMat
+from yade.minieigenHP import Vector3
 
 from contact_engines import cohesive_engines
 from disks import disk

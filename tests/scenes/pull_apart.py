@@ -4,7 +4,8 @@ import json
 import sys
 
 from yade import O
-from yade.wrapper import CohesiveTensileMat, Vector3
+from yade.wrapper import CohesiveTensileMat
+from yade.minieigenHP import Vector3
 
 from contact_engines import cohesive_engines
 from disks import disk
@@ -23,7 +24,7 @@ O.bodies[b2].state.vel = Vector3(speed, 0, 0)
 O.engines = cohesive_engines()
 h, N, F, n_inter = [], [], [], []
 for _ in range(steps):
-    O.run(1, True)
+    O.step()
     reals = [i for i in O.interactions if i.isReal]
     n_inter.append(len(reals))
     F.append(O.forces.f(b2)[0])  # force on body 2 along the normal (+x)

@@ -4,7 +4,8 @@ import json
 import sys
 
 from yade import O
-from yade.wrapper import CohesiveTensileMat, Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat
+from yade.minieigenHP import Matrix3, Vector3
 
 from contact_engines import cohesive_engines
 from disks import disk
@@ -12,7 +13,7 @@ from disks import disk
 p = json.loads(sys.argv[1])
 L, H, rate = 10.0, 10.0, p['shear_rate']
 O.periodic = True
-O.cell.hSize = Matrix3(L, 0, 0, 0, H, 0, 0, 0, 2.0)
+O.cell.hSize = Matrix3(L, 0, 0, 0, H, 0, 0, 0, 3.0)  # z: over twice the largest disk
 O.cell.velGrad = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)  # v_x = rate * y
 mat = O.materials.append(CohesiveTensileMat(kn=1e4, pullOff=p['pullOff'], restitution=0.3))
 r1, r2 = 0.45, 0.55
@@ -35,7 +36,7 @@ O.cell.homoDeform = p['homoDeform']
 O.dt = 1e-4
 out = []
 for step in range(p['steps']):
-    O.run(1, True)
+    O.step()
     row = []
     for a, b in ids:
         inter = O.interactions[a, b]
