@@ -1,0 +1,72 @@
+#include "PlaneShearController.hpp"
+#include "plane_shear_kernel.h"
+
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+#include <pkg/common/NormShearPhys.hpp>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace yade {
+
+YADE_PLUGIN((PlaneShearController));
+
+void PlaneShearController::validate() const
+{
+	auto require = [](bool ok, const char* name, Real value, const char* range) {
+		if (ok) return;
+		std::ostringstream msg;
+		msg << "PlaneShearController." << name << " = " << value << " is out of range: must be " << range;
+		throw std::invalid_argument(msg.str());
+	};
+	require(shearRate >= 0 && std::isfinite(shearRate), "shearRate", shearRate, "finite and >= 0");
+	require(pressure > 0 && std::isfinite(pressure), "pressure", pressure, "finite and > 0");
+	require(gp > 0 && std::isfinite(gp), "gp", gp, "finite and > 0");
+	require(maxStrainRate > 0, "maxStrainRate", maxStrainRate, "> 0");
+}
+
+Real PlaneShearController::getEffectiveFriction() const { return stress(1, 1) != 0 ? -stress(0, 1) / stress(1, 1) : NaN; }
+
+void PlaneShearController::measureStress()
+{
+	const Cell&     cell = *scene->cell;
+	const Matrix3r& hs   = cell.hSize;
+	const Real      area = hs(0, 0) * hs(1, 1) - hs(0, 1) * hs(1, 0); // the cell's area in the xy plane
+	Matrix3r        c    = Matrix3r::Zero();
+	for (const auto& I : *scene->interactions) {
+		if (!I->isReal()) continue;
+		const auto*    phys = static_cast<const NormShearPhys*>(I->phys.get());
+		const Vector3r branch
+		        = Body::byId(I->getId2(), scene)->state->pos + cell.intrShiftPos(I->cellDist) - Body::byId(I->getId1(), scene)->state->pos;
+		c += (phys->normalForce + phys->shearForce) * branch.transpose(); // force on 2, branch 1 -> 2
+	}
+	Matrix3r k = Matrix3r::Zero();
+	for (const auto& b : *scene->bodies) {
+		if (!b || !b->isDynamic()) continue;
+		const Vector3r v = b->state->vel - cell.velGrad * b->state->pos; // relative to the mean flow
+		k += b->state->mass * v * v.transpose();
+	}
+	contactStress = c / area;
+	kineticStress = k / area;
+	stress        = contactStress + kineticStress;
+}
+
+void PlaneShearController::action()
+{
+	if (!scene->isPeriodic) throw std::runtime_error("PlaneShearController needs a periodic cell (O.periodic = True).");
+	measureStress();
+	const Matrix3r& hs = scene->cell->hSize;
+	const Real      L = hs(0, 0), H = hs(1, 1);
+	Matrix3r        vg = Matrix3r::Zero();
+	heightRate         = plane_shear::height_rate(stress(1, 1), pressure, L, gp);
+	vg(1, 1)           = plane_shear::strain_rate(heightRate, H, maxStrainRate);
+	heightRate         = vg(1, 1) * H;
+	if (isotropic) vg(0, 0) = plane_shear::strain_rate(plane_shear::height_rate(stress(0, 0), pressure, H, gp), L, maxStrainRate);
+	else
+		vg(0, 1) = shearRate;
+	scene->cell->setVelGrad(vg);
+	strain += vg(0, 1) * scene->dt;
+}
+
+} // namespace yade
