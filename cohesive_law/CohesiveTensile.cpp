@@ -77,7 +77,7 @@ bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr
 	Vector3r relVel = s2->vel - s1->vel;
 	if (scene->isPeriodic) relVel += scene->cell->intrShiftVel(I->cellDist);
 	const Real hdotHalf = -relVel.dot(n);
-	const Real hdot     = cohesive_tensile::overlap_rate_now(hdotHalf, phys->prevHdot);
+	const Real hdot     = extrapolateRate ? cohesive_tensile::overlap_rate_now(hdotHalf, phys->prevHdot) : hdotHalf;
 	phys->prevHdot      = hdotHalf;
 
 	const Real N             = cohesive_tensile::normal_force(phys->kn, phys->zeta, phys->pullOff, h, hdot);

@@ -80,12 +80,13 @@ public:
 	bool go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I) override;
 	FUNCTOR2D(ScGeom, CohesiveTensilePhys);
 	// clang-format off
-	YADE_CLASS_BASE_DOC(Law2_ScGeom_CohesiveTensilePhys_Basic, LawFunctor,
+	YADE_CLASS_BASE_DOC_ATTRS(Law2_ScGeom_CohesiveTensilePhys_Basic, LawFunctor,
 		"Contact law of Rognon et al. (CFM 2007) for spheres/disks: $N = k_n h + \\zeta \\dot h - \\sqrt{4 k_n N_c h}$ for overlap "
 		"$h > 0$; the contact ends when $h \\le 0$ (no force at a distance). The viscous term is not clipped. Tangential "
 		"elastic force kept in the contact plane and rotated with it, $T = k_t \\delta$, $|T| \\le \\mu k_n h$ (elastic part "
 		"only). No rolling friction. $\\dot h$ includes the periodic cell's shift velocity, so it is correct across "
-		"the boundary of a sheared (Lees-Edwards) cell."
+		"the boundary of a sheared (Lees-Edwards) cell.",
+		((bool, extrapolateRate, false, , "Estimate the overlap rate at the current time by linear extrapolation of the last two half-step rates: second order in dt for a binary collision (e within 0.2 % at dt = t_c/50, against 4 % low with YADE's half-step rate), but measured unstable in a dense packing at dt = t_c/50 (a breathing mode grows). Off by default."))
 	);
 	// clang-format on
 };

@@ -56,7 +56,9 @@ inline double contact_duration(double zeta, double kn, double mstar)
 // Overlap rate at the current time from the leapfrog's half-step rates: YADE's velocities lag half a
 // step behind the positions, which makes the viscous force, and so e, first-order accurate only (e off
 // by 4 % at dt = t_c/50 for e = 0.1). Linear extrapolation from the last two half steps is second order
-// (e within 0.2 % at t_c/50). On the first step of a contact there is no history: use the lagged rate.
+// (e within 0.2 % at t_c/50) for a binary collision. On the first step of a contact there is no
+// history: use the lagged rate. Measured: in a dense packing at t_c/50 the extrapolation drives an
+// unstable breathing mode, so the Law2 uses it only on request (extrapolateRate).
 inline double overlap_rate_now(double hdot_half, double prev_hdot_half)
 {
 	if (std::isnan(prev_hdot_half)) return hdot_half;

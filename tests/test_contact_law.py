@@ -6,7 +6,9 @@ import pytest
 KN = 1e4
 EQUAL = (0.5, 0.5)
 UNEQUAL = (0.4, 0.6)  # a 0.8 d / 1.2 d pair
-RESTITUTION_DT = 1 / 50  # the default step of the scenes
+# YADE's leapfrog gives the viscous force a velocity half a step old: e converges as O(dt) and is 4 %
+# low at the scenes' dt = t_c/50 for e = 0.1 (see README); the law is checked where it has converged.
+RESTITUTION_DT = 1 / 4000
 
 
 def theory_duration(e, mstar, kn=KN):
@@ -22,6 +24,19 @@ def test_restitution_matches_e_for_equal_and_unequal_disks(scene, e, radii):
     # zeta is per pair: the reduced mass of these two disks
     assert r['mstar'] == pytest.approx(r['m1'] * r['m2'] / (r['m1'] + r['m2']), rel=1e-12)
     assert r['duration'] == pytest.approx(theory_duration(e, r['mstar']), rel=1e-2)
+
+
+@pytest.mark.parametrize('e', [0.1, 0.5, 0.9])
+def test_extrapolated_overlap_rate_gives_e_at_default_step(scene, e):
+    r = scene('collision.py', {'r1': 0.4, 'r2': 0.6, 'e': e, 'dt_frac': 1 / 50, 'extrapolate': True})
+    assert r['restitution'] == pytest.approx(e, rel=5e-3)
+
+
+def test_half_step_rate_restitution_error_is_first_order(scene):
+    err = [abs(scene('collision.py', {'r1': 0.5, 'r2': 0.5, 'e': 0.5, 'dt_frac': f})['restitution'] - 0.5)
+           for f in (1 / 100, 1 / 200)]
+    print(f'e = 0.5: error {err[0]:.2e} at t_c/100, {err[1]:.2e} at t_c/200')
+    assert 1.5 < err[0] / err[1] < 2.5
 
 
 def test_elastic_collision_conserves_energy_at_default_step(scene):

@@ -18,6 +18,7 @@ b2 = O.bodies.append(disk((r1 + r2 + gap, 0), r2, mat))
 O.bodies[b1].state.vel = Vector3(0.5 * v, 0, 0)
 O.bodies[b2].state.vel = Vector3(-0.5 * v, 0, 0)
 O.engines = cohesive_engines()
+O.engines[2].lawDispatcher.functors[0].extrapolateRate = p.get('extrapolate', False)
 m1, m2 = O.bodies[b1].state.mass, O.bodies[b2].state.mass
 mstar = m1 * m2 / (m1 + m2)
 tc = collision_time(1e4, e, mstar)

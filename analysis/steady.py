@@ -1,0 +1,43 @@
+"""Steady-state statistics of a time series: discard the transient, mean +- error by block averaging.
+
+The error is Flyvbjerg & Petersen's (J. Chem. Phys. 91, 461, 1989): average neighbouring pairs
+repeatedly; the naive standard error of the blocked series grows with the block size until blocks
+are longer than the correlation time, then levels off. We take the largest value over the levels that
+keep at least MIN_BLOCKS blocks, which is the plateau (or a slight overestimate of it).
+"""
+import numpy as np
+
+MIN_BLOCKS = 16
+
+
+def steady_window(strain, transient_strain):
+    """Indices of the records at strain >= transient_strain (the transient is discarded by strain)."""
+    strain = np.asarray(strain)
+    return np.nonzero(strain >= transient_strain)[0]
+
+
+def blocking_levels(x):
+    """(block length, standard error of the mean) at each pairwise blocking level."""
+    x = np.asarray(x, dtype=float)
+    out, length = [], 1
+    while len(x) >= MIN_BLOCKS:
+        out.append((length, float(np.std(x, ddof=1) / np.sqrt(len(x)))))
+        n = len(x) // 2
+        x = 0.5 * (x[0:2 * n:2] + x[1:2 * n:2])
+        length *= 2
+    return out
+
+
+def mean_and_error(x):
+    """Mean of x and its error (block averaging). NaN error when x has fewer than MIN_BLOCKS points."""
+    x = np.asarray(x, dtype=float)
+    if len(x) == 0:
+        return float('nan'), float('nan')
+    levels = blocking_levels(x)
+    err = max(e for _, e in levels) if levels else float('nan')
+    return float(np.mean(x)), err
+
+
+def summarize(series, window, columns):
+    """{column: {'mean', 'err'}} over the records in window."""
+    return {c: dict(zip(('mean', 'err'), mean_and_error(np.asarray(series[c])[window]))) for c in columns}

@@ -1,0 +1,150 @@
+# Plane shear of cohesive disks without gravity at imposed shear rate and pressure (Rognon et al.,
+# CFM 2007, section 2 and Fig. 1a). Units: d = 1, m = 1 (disk of diameter d), P = 1, so gamma_dot = I.
+#
+#   bin/yade -n -x yade_scripts/plane_shear.py I=0.1 eta=50 n=1000
+#   bin/yade-batch shear.table yade_scripts/plane_shear.py        (columns named as the parameters)
+#
+# Outputs in runs/shear/<name>/ (or out=...): params.json, timeseries.csv, state.yade.gz, summary.json
+# (written last: a run without it is unfinished). Rerunning the same command continues an unfinished run
+# from its last checkpoint and leaves a finished one alone.
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from yade import O, utils
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
+
+from analysis.steady import steady_window, summarize
+from contact_engines import cohesive_engines, collision_time
+from disks import disk
+from packing import polydisperse_radii, random_loose_packing
+from run_io import REPO, atomic_write_csv, atomic_write_json, provenance, read_csv
+from shear_params import PARAMETERS, check, run_name
+from shear_recorder import COLUMNS, ShearRecorder
+
+# --- parameters: command line key=value, or a yade-batch table line --------------------------------
+cli = dict(a.split('=', 1) for a in sys.argv[1:] if '=' in a)
+defaults = {k: (type(v[0])(cli[k]) if k in cli else v[0]) for k, v in PARAMETERS.items()}
+utils.readParamsFromTable(noTableOk=True, **defaults)
+from yade.params import table  # noqa: E402  (filled by readParamsFromTable)
+
+p = check({k: getattr(table, k) for k in PARAMETERS})
+out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
+out.mkdir(parents=True, exist_ok=True)
+state_file, series_file, summary_file = out / 'state.yade.gz', out / 'timeseries.csv', out / 'summary.json'
+if summary_file.exists():
+    print(f'{out}: finished already ({summary_file.name} exists)')
+    sys.exit(0)
+
+P, m, d = 1.0, 1.0, 1.0
+kn = p['kappa'] * P
+gp = p['gp'] * math.sqrt(m * kn)
+wall_start = time.time()
+
+
+def controller():
+    return next(e for e in O.engines if isinstance(e, PlaneShearController))
+
+
+def checkpoint(recorder):
+    """Time series and state together, each atomically: a resumed run restarts from here."""
+    atomic_write_csv(series_file, COLUMNS, recorder.rows)
+    tmp = str(state_file) + '.tmp.yade.gz'
+    O.save(tmp)
+    Path(tmp).replace(state_file)
+
+
+if state_file.exists():  # --- continue an unfinished run ------------------------------------------
+    O.load(str(state_file))
+    rows = []
+    if series_file.exists():
+        data = read_csv(series_file)
+        rows = [list(r) for r in zip(*(data[c] for c in COLUMNS)) if r[COLUMNS.index('iter')] <= O.iter]
+    disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
+    recorder = ShearRecorder(controller(), disk_area, rows=rows)
+    print(f'{out}: continuing from strain {controller().strain:.3f}')
+else:  # --- a new run: disks, isotropic compression without cohesion, cohesion on, shear -------------
+    atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
+    rng = np.random.default_rng(p['seed'])
+    radii = polydisperse_radii(p['n'], rng)
+    centres, L, H = random_loose_packing(radii, 0.45, rng, aspect=p['aspect'])
+    O.periodic = True
+    O.cell.hSize = Matrix3(L, 0, 0, 0, H, 0, 0, 0, 3 * float(radii.max()) * 2)  # z: over twice a disk
+    O.cell.homoDeform = 1  # Newton for total velocities; no convective term (see README)
+    O.cell.flipFlippable = True  # re-tilt the Lees-Edwards cell as the strain grows
+    mat = O.materials.append(CohesiveTensileMat(kn=kn, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'],
+                                                restitution=p['e'], pullOff=0))
+    O.bodies.append([disk(c, r, mat) for c, r in zip(centres, radii)])
+    disk_area = float(np.sum(np.pi * radii ** 2))
+    smallest = min(b.state.mass for b in O.bodies)
+    O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
+    ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
+    O.engines = cohesive_engines(extra=[ctrl])
+    recorder = ShearRecorder(ctrl, disk_area)
+
+    # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
+    t_unit = math.sqrt(m / P)
+    settled = 0
+    for _ in range(2000):
+        O.run(max(1, int(0.5 * t_unit / O.dt)), True)
+        s = ctrl.stress
+        ok = abs(s[0, 0] / P - 1) < 0.01 and abs(s[1, 1] / P - 1) < 0.01 and ctrl.kineticStress.trace() < 1e-2 * P
+        settled = settled + 1 if ok else 0
+        if settled == 2:
+            break
+    else:
+        raise RuntimeError(f'isotropic compression did not reach P in t = {O.time:.0f}: stress {s[0, 0]:.3f}, {s[1, 1]:.3f}')
+    print(f'compressed: nu = {disk_area / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
+
+    # cohesion on: existing contacts too
+    O.materials[mat].pullOff = p['eta'] * P * d
+    for i in O.interactions:
+        if i.isReal:
+            i.phys.pullOff = p['eta'] * P * d
+    # shear: grains start on the mean flow v_x = gamma_dot y; Newton must not add it a second time
+    rate = p['I'] * math.sqrt(P / m)
+    for b in O.bodies:
+        b.state.vel = b.state.vel + Vector3(rate * b.state.pos[1], 0, 0)
+    ctrl.isotropic, ctrl.shearRate, ctrl.strain = False, rate, 0.0
+    O.cell.velGrad = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
+    O.engines[-1].prevVelGrad = O.cell.velGrad
+    O.tags['phase'] = 'shear'
+    record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
+    O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
+                                  O.engines[-1]]
+    checkpoint(recorder)
+
+# --- run to the target strain, checkpointing ------------------------------------------------------------
+ctrl = controller()
+rate = ctrl.shearRate
+steps_start, wall_shear = O.iter, time.time()
+while ctrl.strain < p['strain'] - 1e-12:
+    chunk = min(p['checkpoint_strain'], p['strain'] - ctrl.strain)
+    O.run(max(1, int(math.ceil(chunk / (rate * O.dt)))), True)
+    checkpoint(recorder)
+    print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
+
+# --- steady-state summary, written last -------------------------------------------------------------
+series = {c: np.array([r[k] for r in recorder.rows]) for k, c in enumerate(COLUMNS)}
+window = steady_window(series['strain'], p['transient_strain'])
+steps_shear = O.iter - steps_start
+wall = time.time() - wall_shear
+summary = {
+    'params': p,
+    'steady': summarize(series, window, ['mu_star', 'nu', 'sxx', 'syy', 'sxy', 'syx', 'I_measured', 'z',
+                                         'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'H',
+                                         'kinetic_energy', 'mean_overlap', 'max_overlap']),
+    'steady_window': {'from_strain': p['transient_strain'], 'records': int(len(window)),
+                      'error': 'block averaging (Flyvbjerg-Petersen), largest level with >= 16 blocks'},
+    'n': len(O.bodies), 'dt': O.dt, 'steps': O.iter, 'wall_time_s': time.time() - wall_start,
+    'shear_steps_this_session': steps_shear,
+    'steps_per_s': steps_shear / wall if wall > 0 else float('nan'),
+    'disk_steps_per_s': len(O.bodies) * steps_shear / wall if wall > 0 else float('nan'),
+    'threads': O.numThreads,
+}
+atomic_write_json(summary_file, summary)
+mu = summary['steady']['mu_star']
+print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}")

@@ -1,0 +1,41 @@
+"""Parameters of the plane shear scene: defaults (the paper's), allowed ranges, checks before anything runs."""
+# name: (default, check, allowed range as said in the error)
+PARAMETERS = {
+    'I': (0.05, lambda v: 0 < v <= 1, 'in (0, 1]'),
+    'eta': (0.0, lambda v: 0 <= v <= 1000, 'in [0, 1000]'),
+    'kappa': (1e4, lambda v: 10 <= v <= 1e7, 'in [10, 1e7]'),
+    'e': (0.1, lambda v: 0 < v <= 1, 'in (0, 1]'),
+    'mu': (0.4, lambda v: 0 <= v <= 10, 'in [0, 10]'),
+    'kt_over_kn': (0.5, lambda v: 0 <= v <= 10, 'in [0, 10]'),
+    'gp': (1.0, lambda v: 0 < v <= 1e3, 'in (0, 1e3] (units of sqrt(m kn))'),
+    'n': (1000, lambda v: 16 <= v <= 10 ** 6 and v == int(v), 'an integer in [16, 1e6]'),
+    'dt_fraction': (1 / 50, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (of the binary contact time)'),
+    'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
+    'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
+    'transient_strain': (2.0, lambda v: v >= 0, '>= 0'),
+    'record_strain': (0.01, lambda v: 0 < v <= 1, 'in (0, 1] (strain between records)'),
+    'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0'),
+    'aspect': (1.0, lambda v: 0.1 <= v <= 10, 'in [0.1, 10] (L/H)'),
+    'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/shear/<name>)'),
+}
+
+
+def check(params):
+    """Complete params with defaults and check every value; ValueError names the parameter and its range."""
+    unknown = set(params) - set(PARAMETERS)
+    if unknown:
+        raise ValueError(f'unknown plane-shear parameter(s) {sorted(unknown)}; known: {sorted(PARAMETERS)}')
+    full = {k: params.get(k, default) for k, (default, _, _) in PARAMETERS.items()}
+    for k, (_, ok, allowed) in PARAMETERS.items():
+        v = full[k]
+        if not ok(v):  # NaN fails every comparison, so it is caught here too
+            raise ValueError(f'plane shear: {k} = {v!r} is out of range: must be {allowed}')
+    if full['transient_strain'] >= full['strain']:
+        raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
+    for k in ('n', 'seed'):
+        full[k] = int(full[k])
+    return full
+
+
+def run_name(p):
+    return f"I{p['I']:g}_eta{p['eta']:g}_n{p['n']}_k{p['kappa']:g}_s{p['seed']}"

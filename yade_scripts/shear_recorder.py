@@ -1,0 +1,59 @@
+"""What the plane shear cell records every few steps, and the run-time guard against instability."""
+import math
+
+from yade import O
+
+COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_star', 'I_measured', 'nu', 'z',
+           'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'kinetic_energy', 'mean_overlap',
+           'max_overlap']
+MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid
+
+
+class UnstableRun(RuntimeError):
+    pass
+
+
+class ShearRecorder:
+    def __init__(self, controller, disk_area, grain_mass=1.0, rows=None):
+        self.controller, self.disk_area, self.grain_mass = controller, disk_area, grain_mass
+        self.rows = rows if rows is not None else []
+
+    def record(self):
+        c = self.controller
+        s = c.stress
+        hs = O.cell.hSize
+        L, H = hs[0, 0], hs[1, 1]
+        n = len(O.bodies)
+        contacts = [0] * n
+        n_real = n_attr = 0
+        overlap_sum = overlap_max = 0.0
+        for i in O.interactions:
+            if not i.isReal:
+                continue
+            n_real += 1
+            contacts[i.id1] += 1
+            contacts[i.id2] += 1
+            n_attr += i.phys.isAttractive
+            h = i.geom.penetrationDepth
+            overlap_sum += h
+            overlap_max = max(overlap_max, h)
+        # rattlers carry fewer than two contacts (no force balance is possible with one)
+        active = [k for k in contacts if k >= 2]
+        kinetic = 0.5 * c.kineticStress.trace() * L * H
+        row = [c.strain, O.time, O.iter, L, H, s[0, 0], s[1, 1], s[0, 1], s[1, 0], c.effectiveFriction,
+               c.shearRate * math.sqrt(self.grain_mass / s[1, 1]) if s[1, 1] > 0 else float('nan'),
+               self.disk_area / (L * H), 2 * n_real / n, sum(active) / len(active) if active else 0.0,
+               1 - len(active) / n, n_attr / n_real if n_real else 0.0, kinetic,
+               overlap_sum / n_real if n_real else 0.0, overlap_max]
+        self.guard(row)
+        self.rows.append(row)
+
+    @staticmethod
+    def guard(row):
+        values = dict(zip(COLUMNS, row))
+        if not all(math.isfinite(values[k]) for k in ('sxx', 'syy', 'sxy', 'H', 'kinetic_energy')):
+            raise UnstableRun(f"unstable run at strain {values['strain']:.3f}: stress or height is not finite; "
+                              'lower dt_fraction')
+        if values['max_overlap'] > MAX_OVERLAP:
+            raise UnstableRun(f"unstable run at strain {values['strain']:.3f}: overlap {values['max_overlap']:.3g} d "
+                              f'exceeds {MAX_OVERLAP} d; raise kappa or lower dt_fraction')
