@@ -41,3 +41,22 @@ def mean_and_error(x):
 def summarize(series, window, columns):
     """{column: {'mean', 'err'}} over the records in window."""
     return {c: dict(zip(('mean', 'err'), mean_and_error(np.asarray(series[c])[window]))) for c in columns}
+
+
+def interval_means(time, integral):
+    """Exact mean of a quantity over each interval between records, from its running time integral."""
+    time, integral = np.asarray(time, dtype=float), np.asarray(integral, dtype=float)
+    return np.diff(integral) / np.diff(time)
+
+
+def friction_from_stress(time, int_sxy, int_syy, window):
+    """mu* = -<sigma_xy>/<sigma_yy> over the window, from the exactly time-averaged stresses, with its error
+    by the delta method on the block errors of the interval means (their correlation ignored: the
+    fluctuations of both stresses are positively correlated, so this overestimates the error)."""
+    w = np.asarray(window)
+    sxy = interval_means(np.asarray(time)[w], np.asarray(int_sxy)[w])
+    syy = interval_means(np.asarray(time)[w], np.asarray(int_syy)[w])
+    (mxy, exy), (myy, eyy) = mean_and_error(sxy), mean_and_error(syy)
+    mu = -mxy / myy
+    return {'mean': float(mu), 'err': float(abs(mu) * np.hypot(exy / mxy, eyy / myy)),
+            'sxy': {'mean': mxy, 'err': exy}, 'syy': {'mean': myy, 'err': eyy}}

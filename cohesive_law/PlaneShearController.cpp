@@ -56,6 +56,7 @@ void PlaneShearController::action()
 {
 	if (!scene->isPeriodic) throw std::runtime_error("PlaneShearController needs a periodic cell (O.periodic = True).");
 	measureStress();
+	stressTimeIntegral += stress * scene->dt;
 	const Matrix3r& hs = scene->cell->hSize;
 	const Real      L = hs(0, 0), H = hs(1, 1);
 	Matrix3r        vg = Matrix3r::Zero();

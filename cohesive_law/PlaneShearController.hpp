@@ -33,7 +33,8 @@ public:
 		((Matrix3r, kineticStress, Matrix3r::Zero(), Attr::readonly, "Kinetic part of the 2D stress."))
 		((Matrix3r, stress, Matrix3r::Zero(), Attr::readonly, "Total 2D stress, contact + kinetic (compression positive)."))
 		((Real, heightRate, 0, Attr::readonly, "$\\dot H$ applied at the last step."))
-		((Real, strain, 0, , "Accumulated shear strain $\\int \\dot\\gamma\\, dt$.")),
+		((Real, strain, 0, , "Accumulated shear strain $\\int \\dot\\gamma\\, dt$."))
+		((Matrix3r, stressTimeIntegral, Matrix3r::Zero(), , "$\\int \\sigma\\, dt$ over every step: differences give exact time averages of the stress between two records.")),
 		,
 		.add_property("effectiveFriction", &PlaneShearController::getEffectiveFriction,
 		              "$\\mu^* = -\\sigma_{xy}/\\sigma_{yy}$, positive for a positive shear rate.")

@@ -17,7 +17,7 @@ from yade import O, utils
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
-from analysis.steady import steady_window, summarize
+from analysis.steady import friction_from_stress, steady_window, summarize
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
@@ -35,6 +35,8 @@ p = check({k: getattr(table, k) for k in PARAMETERS})
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
 out.mkdir(parents=True, exist_ok=True)
 state_file, series_file, summary_file = out / 'state.yade.gz', out / 'timeseries.csv', out / 'summary.json'
+profile_file = out / 'velocity_profiles.csv'  # v_x/(gamma_dot H) in layers of y/H, per record in the steady window
+LAYERS = 8
 if summary_file.exists():
     print(f'{out}: finished already ({summary_file.name} exists)')
     sys.exit(0)
@@ -52,6 +54,8 @@ def controller():
 def checkpoint(recorder):
     """Time series and state together, each atomically: a resumed run restarts from here."""
     atomic_write_csv(series_file, COLUMNS, recorder.rows)
+    atomic_write_csv(profile_file, ['strain'] + [f'layer{j}' for j in range(LAYERS)],
+                     [[strain] + v for strain, (_, v) in recorder.profiles])
     tmp = str(state_file) + '.tmp.yade.gz'
     O.save(tmp)
     Path(tmp).replace(state_file)
@@ -64,7 +68,12 @@ if state_file.exists():  # --- continue an unfinished run ----------------------
         data = read_csv(series_file)
         rows = [list(r) for r in zip(*(data[c] for c in COLUMNS)) if r[COLUMNS.index('iter')] <= O.iter]
     disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
-    recorder = ShearRecorder(controller(), disk_area, rows=rows)
+    recorder = ShearRecorder(controller(), disk_area, rows=rows, profile_from_strain=p['transient_strain'], layers=LAYERS)
+    if profile_file.exists():
+        prof = read_csv(profile_file)
+        heights = [(j + 0.5) / LAYERS for j in range(LAYERS)]
+        recorder.profiles = [(s, (heights, list(v))) for s, *v in zip(prof['strain'], *(prof[f'layer{j}'] for j in range(LAYERS)))
+                             if s <= controller().strain]
     print(f'{out}: continuing from strain {controller().strain:.3f}')
 else:  # --- a new run: disks, isotropic compression without cohesion, cohesion on, shear -------------
     atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
@@ -83,7 +92,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
     ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
     O.engines = cohesive_engines(extra=[ctrl])
-    recorder = ShearRecorder(ctrl, disk_area)
+    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
 
     # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
     t_unit = math.sqrt(m / P)
@@ -104,13 +113,19 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     for i in O.interactions:
         if i.isReal:
             i.phys.pullOff = p['eta'] * P * d
-    # shear: grains start on the mean flow v_x = gamma_dot y; Newton must not add it a second time
+    # shear. Convention (homoDeform=1): velocities are total velocities, Newton adds dVelGrad.x when the
+    # velocity gradient changes. A new Cell.velGrad takes effect in Newton, after this step's contacts, so:
+    # one step that switches the gradient on without kicking the grains (prevVelGrad = the new gradient),
+    # then the grains get the mean flow v_x = gamma_dot y themselves, once.
     rate = p['I'] * math.sqrt(P / m)
+    shear = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
+    ctrl.isotropic, ctrl.shearRate = False, rate
+    O.cell.velGrad = shear
+    O.engines[-1].prevVelGrad = shear
+    O.step()
     for b in O.bodies:
         b.state.vel = b.state.vel + Vector3(rate * b.state.pos[1], 0, 0)
-    ctrl.isotropic, ctrl.shearRate, ctrl.strain = False, rate, 0.0
-    O.cell.velGrad = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
-    O.engines[-1].prevVelGrad = O.cell.velGrad
+    ctrl.strain = 0.0
     O.tags['phase'] = 'shear'
     record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
     O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
@@ -126,6 +141,26 @@ while ctrl.strain < p['strain'] - 1e-12:
     O.run(max(1, int(math.ceil(chunk / (rate * O.dt)))), True)
     checkpoint(recorder)
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
+
+def profile_summary(profiles):
+    """Mean normalised profile v_x/(gamma_dot H) against y/H and its fitted slope (1 = the imposed rate)."""
+    if not profiles:
+        return None
+    y = np.array(profiles[0][1][0])
+    v = np.nanmean(np.array([pv for _, (_, pv) in profiles]), axis=0)
+    slope, intercept = np.polyfit(y, v, 1)
+    return {'y_over_H': y.tolist(), 'vx_over_rate_H': v.tolist(), 'slope': float(slope),
+            'max_residual': float(np.max(np.abs(v - (slope * y + intercept))))}
+
+
+def time_mean_stress(series, window):
+    """Exact time averages over the steady window from the stress integrated at every step."""
+    if len(window) < 2:
+        return None
+    i, j = window[0], window[-1]
+    dt = series['time'][j] - series['time'][i]
+    return {k: float((series['int_' + k][j] - series['int_' + k][i]) / dt) for k in ('sxx', 'syy', 'sxy', 'syx')}
+
 
 # --- steady-state summary, written last -------------------------------------------------------------
 series = {c: np.array([r[k] for r in recorder.rows]) for k, c in enumerate(COLUMNS)}
@@ -144,7 +179,12 @@ summary = {
     'steps_per_s': steps_shear / wall if wall > 0 else float('nan'),
     'disk_steps_per_s': len(O.bodies) * steps_shear / wall if wall > 0 else float('nan'),
     'threads': O.numThreads,
+    'velocity_profile': profile_summary(recorder.profiles),
+    'stress_time_mean': time_mean_stress(series, window),
+    # the law's mu*: ratio of the time-averaged stresses (the mean of the instantaneous ratio is biased,
+    # and blows up with cohesion, where sigma_yy can come close to zero)
+    'mu_star': friction_from_stress(series['time'], series['int_sxy'], series['int_syy'], window),
 }
 atomic_write_json(summary_file, summary)
-mu = summary['steady']['mu_star']
+mu = summary['mu_star']
 print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}")

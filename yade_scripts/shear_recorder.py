@@ -5,7 +5,7 @@ from yade import O
 
 COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_star', 'I_measured', 'nu', 'z',
            'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'kinetic_energy', 'mean_overlap',
-           'max_overlap']
+           'max_overlap', 'int_sxx', 'int_syy', 'int_sxy', 'int_syx']
 MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid
 
 
@@ -13,10 +13,27 @@ class UnstableRun(RuntimeError):
     pass
 
 
+def velocity_profile(layers):
+    """Mean v_x of the disks in `layers` slices of the cell height, at the slices' mid-heights.
+    Positions are wrapped into the cell; a disk k periods above has its Lees-Edwards image's velocity
+    v_x - k gamma_dot H."""
+    H, rate = O.cell.hSize[1, 1], O.cell.velGrad[0, 1]
+    sums, counts = [0.0] * layers, [0] * layers
+    for b in O.bodies:
+        k = math.floor(b.state.pos[1] / H)
+        j = min(layers - 1, int((b.state.pos[1] / H - k) * layers))
+        sums[j] += b.state.vel[0] - k * rate * H
+        counts[j] += 1
+    y = [(j + 0.5) * H / layers for j in range(layers)]
+    return y, [s / c if c else float('nan') for s, c in zip(sums, counts)]
+
+
 class ShearRecorder:
-    def __init__(self, controller, disk_area, grain_mass=1.0, rows=None):
+    def __init__(self, controller, disk_area, grain_mass=1.0, rows=None, profile_from_strain=float('inf'), layers=8):
         self.controller, self.disk_area, self.grain_mass = controller, disk_area, grain_mass
         self.rows = rows if rows is not None else []
+        self.profile_from_strain, self.layers = profile_from_strain, layers
+        self.profiles = []  # (strain, (y/H, v_x/(gamma_dot H))) per record in the steady window
 
     def record(self):
         c = self.controller
@@ -45,8 +62,13 @@ class ShearRecorder:
                self.disk_area / (L * H), 2 * n_real / n, sum(active) / len(active) if active else 0.0,
                1 - len(active) / n, n_attr / n_real if n_real else 0.0, kinetic,
                overlap_sum / n_real if n_real else 0.0, overlap_max]
+        integral = c.stressTimeIntegral
+        row += [integral[0, 0], integral[1, 1], integral[0, 1], integral[1, 0]]
         self.guard(row)
         self.rows.append(row)
+        if c.strain >= self.profile_from_strain:
+            y, v = velocity_profile(self.layers)
+            self.profiles.append((c.strain, ([yy / H for yy in y], [vv / (c.shearRate * H) for vv in v])))
 
     @staticmethod
     def guard(row):

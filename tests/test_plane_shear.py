@@ -1,0 +1,146 @@
+"""Plane shear cell (yade_scripts/plane_shear.py) on small systems: pressure control, Lees-Edwards
+kinematics, the trends of the paper's Fig. 2, resumable outputs, batch mode."""
+import json
+import os
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from conftest import REPO, YADE
+
+SCENE = REPO / 'yade_scripts' / 'plane_shear.py'
+
+
+def run_shear(out, timeout=900, **params):
+    args = [f'{k}={v}' for k, v in params.items()] + [f'out={out}']
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), *args], capture_output=True, text=True,
+                          timeout=timeout, env=dict(os.environ, OMP_NUM_THREADS='1'))
+    return proc
+
+
+def finished(out, **params):
+    proc = run_shear(out, **params)
+    assert proc.returncode == 0 and (out / 'summary.json').exists(), proc.stdout[-3000:] + proc.stderr[-3000:]
+    series = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
+    return json.loads((out / 'summary.json').read_text()), series
+
+
+@pytest.fixture(scope='module')
+def runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp('shear')
+    cache = {}
+
+    def get(I, eta, strain, transient, n=200):
+        key = (I, eta, strain, transient, n)
+        if key not in cache:
+            cache[key] = finished(base / f'I{I}_eta{eta}_s{strain}_n{n}', I=I, eta=eta, n=n, strain=strain,
+                                  transient_strain=transient)
+        return cache[key]
+    return get
+
+
+def test_sheared_cell_holds_pressure_and_stress_is_symmetric(runs):
+    summary, _ = runs(0.1, 0, 15, 3)
+    s = summary['stress_time_mean']
+    assert s['syy'] == pytest.approx(1.0, abs=0.01)       # <sigma_yy> = P to 1 %
+    assert s['sxy'] == pytest.approx(s['syx'], rel=1e-2)   # no net torque on average
+
+
+def test_mean_velocity_profile_is_linear_at_imposed_rate(runs):
+    summary, _ = runs(0.1, 0, 15, 3)
+    prof = summary['velocity_profile']
+    assert prof['slope'] == pytest.approx(1.0, abs=0.02)   # v_x = gamma_dot y to 2 %
+    assert prof['max_residual'] < 0.05
+
+
+def test_height_stays_bounded_and_controller_does_not_oscillate(runs):
+    summary, series = runs(0.1, 0, 15, 3)
+    steady = series[series['strain'] >= 3]
+    H = steady['H']
+    assert np.ptp(H) < 0.05 * H.mean()
+    # an oscillating controller flips the sign of dH from record to record: successive heights would be
+    # uncorrelated or anti-correlated; a material-driven height wanders smoothly
+    dH = H - H.mean()
+    assert np.corrcoef(dH[:-1], dH[1:])[0, 1] > 0.5
+
+
+def halves_agree(series, column, transient):
+    from analysis.steady import mean_and_error
+    x = series[column][series['strain'] >= transient]
+    (m1, e1), (m2, e2) = mean_and_error(x[:len(x) // 2]), mean_and_error(x[len(x) // 2:])
+    return abs(m1 - m2) < 3 * np.hypot(e1, e2) + 1e-12
+
+
+def test_cohesionless_friction_and_packing_fraction_steady_and_friction_grows_with_I(runs):
+    slow, slow_series = runs(0.02, 0, 4, 1.5)
+    fast, fast_series = runs(0.2, 0, 8, 2)
+    for series, transient in ((slow_series, 1.5), (fast_series, 2)):
+        assert halves_agree(series, 'mu_star', transient) and halves_agree(series, 'nu', transient)
+    lo, hi = slow['mu_star'], fast['mu_star']
+    assert hi['mean'] - lo['mean'] > 2 * np.hypot(lo['err'], hi['err'])
+    assert fast['steady']['nu']['mean'] < slow['steady']['nu']['mean']   # dilatancy with I
+
+
+def test_cohesion_raises_friction_and_lowers_packing_fraction(runs):
+    dry, _ = runs(0.1, 0, 15, 3)
+    wet, _ = runs(0.1, 50, 5, 2)
+    assert wet['mu_star']['mean'] - dry['mu_star']['mean'] > 2 * np.hypot(wet['mu_star']['err'], dry['mu_star']['err'])
+    nu_dry, nu_wet = dry['steady']['nu'], wet['steady']['nu']
+    assert nu_dry['mean'] - nu_wet['mean'] > 2 * np.hypot(nu_dry['err'], nu_wet['err'])
+
+
+def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
+    out = tmp_path / 'killed'
+    args = [str(YADE), '-n', '-x', str(SCENE), 'I=0.2', 'n=100', 'strain=4', 'transient_strain=1',
+            'checkpoint_strain=0.5', f'out={out}']
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 300
+    # wait for a checkpoint past strain 1, then kill the run mid-way
+    while time.time() < deadline:
+        if (out / 'timeseries.csv').exists():
+            data = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
+            if data.size > 1 and data['strain'][-1] >= 1.0:
+                break
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert (out / 'state.yade.gz').exists()
+    assert not (out / 'summary.json').exists()
+    killed_at = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)['strain'][-1]
+    assert killed_at < 4
+
+    summary, series = finished(out, I=0.2, n=100, strain=4, transient_strain=1, checkpoint_strain=0.5)
+    strain = series['strain']
+    assert np.all(np.diff(strain) > 0)                  # one continuous record, no repeated rows
+    assert strain[-1] == pytest.approx(4, abs=0.02)
+    assert np.max(np.diff(strain)) < 0.05               # no gap where the run was killed
+    rerun = run_shear(out, I=0.2, n=100, strain=4, transient_strain=1, checkpoint_strain=0.5)
+    assert rerun.returncode == 0 and 'finished already' in rerun.stdout
+
+
+@pytest.mark.parametrize('arg,message', [('I=-1', 'I = -1.0 is out of range: must be in (0, 1]'),
+                                         ('eta=-3', 'eta = -3.0 is out of range'),
+                                         ('n=5', 'n = 5 is out of range')])
+def test_bad_parameter_stops_before_anything_runs(tmp_path, arg, message):
+    out = tmp_path / 'bad'
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), arg, f'out={out}'], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode != 0
+    assert message in proc.stdout + proc.stderr
+    assert not out.exists()
+
+
+def test_batch_mode_runs_each_table_line(tmp_path):
+    table = tmp_path / 'shear.table'
+    table.write_text('I eta n strain transient_strain out\n'
+                     f"0.2 0 64 0.3 0.1 '{tmp_path / 'a'}'\n"
+                     f"0.2 10 64 0.3 0.1 '{tmp_path / 'b'}'\n")
+    proc = subprocess.run([str(REPO / 'bin' / 'yade-batch'), '-j', '2', '--log', str(tmp_path / '%.log'), str(table),
+                           str(SCENE)], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    for name, eta in (('a', 0), ('b', 10)):
+        summary = json.loads((tmp_path / name / 'summary.json').read_text())
+        assert summary['params']['eta'] == eta and summary['params']['n'] == 64
