@@ -38,9 +38,25 @@ def mean_and_error(x):
     return float(np.mean(x)), err
 
 
+def error_converged(x):
+    """Whether the blocking error has levelled off: the last level's error exceeds the one at 16 times
+    shorter blocks by less than twice its own statistical uncertainty, 1/sqrt(2 (blocks - 1)). If not,
+    the window is shorter than a few correlation times and the error is a lower bound."""
+    levels = blocking_levels(x)
+    if len(levels) < 5:
+        return False
+    blocks = len(x) // levels[-1][0]
+    return levels[-1][1] <= levels[-5][1] * (1 + 2 / np.sqrt(2 * (blocks - 1)))
+
+
 def summarize(series, window, columns):
-    """{column: {'mean', 'err'}} over the records in window."""
-    return {c: dict(zip(('mean', 'err'), mean_and_error(np.asarray(series[c])[window]))) for c in columns}
+    """{column: {'mean', 'err', 'err_converged'}} over the records in window."""
+    out = {}
+    for c in columns:
+        x = np.asarray(series[c])[window]
+        m, e = mean_and_error(x)
+        out[c] = {'mean': m, 'err': e, 'err_converged': bool(error_converged(x))}
+    return out
 
 
 def interval_means(time, integral):

@@ -43,3 +43,10 @@ def test_steady_window_discards_transient_by_strain():
     strain = np.linspace(0, 10, 101)
     w = steady_window(strain, 2.0)
     assert strain[w[0]] == pytest.approx(2.0) and len(w) == 81
+
+
+def test_blocking_reports_unconverged_error_for_too_short_window():
+    from analysis.steady import error_converged
+    rng = np.random.default_rng(11)
+    assert error_converged(ar1(2 ** 15, 0.5, 1.0, rng))          # correlation time ~3 records
+    assert not error_converged(ar1(256, 0.995, 1.0, rng))        # ~400 records: window too short
