@@ -8,12 +8,13 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-kernel bench clean
+.PHONY: help setup deps yade plugin test test-kernel bench bench-shear clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
+	@echo "make bench-shear  plane shear throughput (disk-steps/s), 1 and 2 threads, n = 1000 and 4000"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
 setup: deps yade plugin
@@ -45,3 +46,8 @@ bench: plugin
 
 clean:
 	rm -rf $(BUILD)
+
+# Plane shear throughput, 1 and 2 threads, n = 1000 and 4000, interleaved.
+bench-shear: plugin
+	@for rep in 1 2 3; do for n in 1000 4000; do for j in 1 2; do \
+	  bin/yade -j $$j -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; done; done; done
