@@ -1,30 +1,22 @@
 #include "CohesiveTensile.hpp"
 #include "cohesive_tensile_kernel.h"
+#include "require_range.h"
 
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 #include <lib/high-precision/Constants.hpp>
 
-#include <sstream>
-#include <stdexcept>
 
 namespace yade {
 
 YADE_PLUGIN((CohesiveTensileMat)(CohesiveTensilePhys)(Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys)(
         Law2_ScGeom_CohesiveTensilePhys_Basic));
 
-namespace {
-	void require(bool ok, const char* name, Real value, const char* range)
-	{
-		if (ok) return;
-		std::ostringstream msg;
-		msg << "CohesiveTensileMat." << name << " = " << value << " is out of range: must be " << range;
-		throw std::invalid_argument(msg.str());
-	}
-}
-
 void CohesiveTensileMat::validate() const
 {
+	auto require = [](bool ok, const char* name, Real value, const char* range) {
+		cohesive_tensile::require_range(ok, "CohesiveTensileMat", name, value, range);
+	};
 	// Written as !(x <op> bound) where NaN must fail too.
 	require(kn > 0 && std::isfinite(kn), "kn", kn, "finite and > 0");
 	require(ktOverKn >= 0 && std::isfinite(ktOverKn), "ktOverKn", ktOverKn, ">= 0");

@@ -1,11 +1,11 @@
 #include "PlaneShearController.hpp"
 #include "plane_shear_kernel.h"
+#include "require_range.h"
 
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 #include <pkg/common/NormShearPhys.hpp>
 
-#include <sstream>
 #include <stdexcept>
 
 namespace yade {
@@ -15,10 +15,7 @@ YADE_PLUGIN((PlaneShearController));
 void PlaneShearController::validate() const
 {
 	auto require = [](bool ok, const char* name, Real value, const char* range) {
-		if (ok) return;
-		std::ostringstream msg;
-		msg << "PlaneShearController." << name << " = " << value << " is out of range: must be " << range;
-		throw std::invalid_argument(msg.str());
+		cohesive_tensile::require_range(ok, "PlaneShearController", name, value, range);
 	};
 	require(shearRate >= 0 && std::isfinite(shearRate), "shearRate", shearRate, "finite and >= 0");
 	require(pressure > 0 && std::isfinite(pressure), "pressure", pressure, "finite and > 0");
