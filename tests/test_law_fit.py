@@ -1,0 +1,31 @@
+"""The law fit on synthetic data with a known answer."""
+import numpy as np
+
+from analysis.law import fit_linear, law_table
+
+
+def test_linear_law_with_noise_recovers_mu_s_and_b_within_error_bars():
+    rng = np.random.default_rng(5)
+    I = np.array([0.01, 0.025, 0.05, 0.1, 0.2, 0.3])
+    err = np.full_like(I, 0.005)
+    inside, trials = 0, 400
+    for _ in range(trials):
+        mu = 0.25 + 1.1 * I + rng.normal(0, err)
+        f = fit_linear(I, mu, err)
+        inside += abs(f['intercept'] - 0.25) < f['intercept_err'] and abs(f['slope'] - 1.1) < f['slope_err']
+    # both within one standard error: ~0.68^2 if independent, more since they are anti-correlated
+    assert 0.4 < inside / trials < 0.75
+    f = fit_linear(I, 0.25 + 1.1 * I + rng.normal(0, err), err)
+    assert abs(f['intercept'] - 0.25) < 4 * f['intercept_err'] and abs(f['slope'] - 1.1) < 4 * f['slope_err']
+    assert 0.1 < f['chi2_per_dof'] < 4
+
+
+def test_law_table_groups_runs_by_eta():
+    runs = []
+    for eta, (mu_s, b) in {0: (0.25, 1.0), 50: (0.8, 3.0)}.items():
+        for I in (0.05, 0.1, 0.2):
+            runs.append({'params': {'eta': eta, 'I': I},
+                         'mu_star': {'mean': mu_s + b * I, 'err': 0.01},
+                         'steady': {'nu': {'mean': 0.8 - 0.3 * I, 'err': 0.001}}})
+    t = law_table(runs)
+    assert abs(t[0]['mu_s'] - 0.25) < 1e-9 and abs(t[50]['b'] - 3.0) < 1e-9 and abs(t[0]['a'] - 0.3) < 1e-9
