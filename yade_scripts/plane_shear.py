@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from yade import O, utils
+from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
@@ -21,17 +21,13 @@ from analysis.steady import friction_from_stress, steady_window, summarize
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
+from scene_params import read_params
 from run_io import REPO, atomic_write_csv, atomic_write_json, provenance, read_csv
 from shear_params import PARAMETERS, check, run_name
 from shear_recorder import COLUMNS, ShearRecorder
 
 # --- parameters: command line key=value, or a yade-batch table line --------------------------------
-cli = dict(a.split('=', 1) for a in sys.argv[1:] if '=' in a)
-defaults = {k: (type(v[0])(cli[k]) if k in cli else v[0]) for k, v in PARAMETERS.items()}
-utils.readParamsFromTable(noTableOk=True, **defaults)
-from yade.params import table  # noqa: E402  (filled by readParamsFromTable)
-
-p = check({k: getattr(table, k) for k in PARAMETERS})
+p = read_params(PARAMETERS, check)
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
 out.mkdir(parents=True, exist_ok=True)
 state_file, series_file, summary_file = out / 'state.yade.gz', out / 'timeseries.csv', out / 'summary.json'

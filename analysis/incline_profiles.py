@@ -1,0 +1,78 @@
+"""Depth profiles of a flow down an incline, from layer sums accumulated over the steady window.
+
+Layers of thickness `layer` above the top of the rough base; y is the height of a layer's middle.
+Stress per layer (compression positive): contacts whose branch midpoint lies in the layer,
+sum f_2 (x) l_12, plus the kinetic part sum m v' (x) v' (v' relative to the layer's mean velocity),
+per unit area L * layer.
+"""
+import numpy as np
+
+
+def profiles(sums, snapshots, length, layer, theta_deg, bond, grain_mass=1.0, g=1.0, d=1.0):
+    """Time-averaged profiles: y, nu, v, sigma (xx, yy, xy), P, tau, mu*, shear rate, I, eta, the
+    hydrostatic pressure from the weight above, as a dict of arrays."""
+    area = length * layer * snapshots
+    nu = sums['disk_area'] / area
+    with np.errstate(invalid='ignore', divide='ignore'):
+        v = sums['momentum_x'] / sums['mass']
+        sxx, syy, sxy = (sums[k] / area for k in ('sxx', 'syy', 'sxy'))
+        P, tau = syy, -sxy  # flow along +x: tau > 0
+        mu = tau / P
+        rate = np.gradient(v, layer)
+        I = rate * np.sqrt(grain_mass / P)
+        eta = bond * grain_mass * g / (P * d)
+    y = (np.arange(len(nu)) + 0.5) * layer
+    # weight of what lies above each layer's middle, per unit length, projected on the normal
+    mass_per_layer = sums['mass'] / snapshots
+    above = np.cumsum(mass_per_layer[::-1])[::-1] - 0.5 * mass_per_layer
+    hydro = above * g * np.cos(np.radians(theta_deg)) / length
+    return {'y': y, 'nu': nu, 'v': v, 'sxx': sxx, 'syy': syy, 'sxy': sxy, 'P': P, 'tau': tau, 'mu_star': mu,
+            'shear_rate': rate, 'I': I, 'eta': eta, 'P_hydrostatic': hydro}
+
+
+def surface_height(y, nu, fraction=0.5):
+    """Height where the solid fraction falls below `fraction` of its bulk (median of the filled layers)."""
+    filled = nu[nu > 0.05]
+    bulk = np.median(filled) if len(filled) else 0.0
+    above = np.nonzero(nu < fraction * bulk)[0]
+    above = above[above > len(nu) // 4] if len(above) else above
+    return float(y[above[0]] - 0.5 * (y[1] - y[0])) if len(above) else float(y[-1])
+
+
+def bulk_mask(y, surface, base_margin=3.0, surface_margin=3.0):
+    """Layers away from the base and from the free surface."""
+    return (y > base_margin) & (y < surface - surface_margin)
+
+
+def plug_thickness(y, rate, surface, fraction=0.1):
+    """Thickness of the surface layer sheared at less than `fraction` of the largest shear rate: from
+    the surface down to the first layer sheared faster (criterion stated in README)."""
+    inside = y < surface
+    top_rate = np.nanmax(rate[inside]) if np.any(inside) else np.nan
+    for j in np.nonzero(inside)[0][::-1]:
+        if rate[j] >= fraction * top_rate:
+            return float(max(0.0, surface - (y[j] + 0.5 * (y[1] - y[0]))))
+    return float(surface)
+
+
+def bagnold_exponent(y, v, surface, mask):
+    """Fit v_s - v(y) = C (h - y)^alpha over the masked layers, h the surface height and v_s the surface
+    velocity (also fitted); Bagnold's profile has alpha = 3/2."""
+    from scipy.optimize import curve_fit
+    yy, vv = y[mask], v[mask]
+    (vs, c, alpha), _ = curve_fit(lambda t, vs, c, a: vs - c * np.clip(surface - t, 1e-9, None) ** a, yy, vv,
+                                  p0=(vv.max(), vv.max() / surface ** 1.5, 1.5), maxfev=20000)
+    return float(alpha)
+
+
+def regime(time, mean_velocity, kinetic_per_grain, rest=1e-6):
+    """'stopped' when the grains are at rest at the end (kinetic energy per grain below `rest` m g d),
+    'accelerating' when the mean velocity of the last quarter exceeds that of the quarter before by
+    more than 5 %, else 'steady'."""
+    time, u, k = (np.asarray(a, dtype=float) for a in (time, mean_velocity, kinetic_per_grain))
+    tail = max(1, len(k) // 10)
+    if np.all(k[-tail:] < rest):
+        return 'stopped'
+    q = max(1, len(u) // 4)
+    last, before = np.mean(u[-q:]), np.mean(u[-2 * q:-q])
+    return 'accelerating' if last > 1.05 * before and last > 1e-3 else 'steady'

@@ -1,0 +1,130 @@
+# Gravity flow of cohesive disks down a rough incline (Rognon et al., CFM 2007, Fig. 1b, Fig. 3):
+# a layer of thickness H on a row of fixed, contacting grains, periodic along the flow, free surface.
+# Units: d = 1, m = 1 (disk of diameter d), g = 1, so time is in sqrt(d/g).
+#
+#   bin/yade -n -x yade_scripts/incline.py theta=22 Bo=50 H=30
+#   bin/yade -n -x yade_scripts/incline.py protocol=ramp theta=30 Bo=100     (slope lowered until it stops)
+#
+# Outputs in runs/incline/<name>/ (or out=...): params.json, timeseries.csv, profiles.csv (time-averaged
+# over t >= transient), state.yade.gz, summary.json (written last).
+import math
+from pathlib import Path
+
+import numpy as np
+from yade import O
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat
+
+from analysis.incline_profiles import bagnold_exponent, bulk_mask, plug_thickness, profiles, regime, surface_height
+from contact_engines import cohesive_engines, collision_time
+from disks import disk
+from incline_params import PARAMETERS, check, run_name
+from incline_recorder import COLUMNS, InclineRecorder
+from packing import polydisperse_radii, random_loose_packing
+from run_io import REPO, atomic_write_csv, atomic_write_json, provenance
+from scene_params import read_params
+
+p = read_params(PARAMETERS, check)
+out = Path(p['out']) if p['out'] else REPO / 'runs' / 'incline' / run_name(p)
+out.mkdir(parents=True, exist_ok=True)
+if (out / 'summary.json').exists():
+    print(f'{out}: finished already')
+    raise SystemExit(0)
+atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
+
+m, g, d = 1.0, 1.0, 1.0
+NU_GUESS = 0.8  # to size the layer and the stiffness before the run
+rng = np.random.default_rng(p['seed'])
+
+# --- the rough base: a row of fixed, contacting grains of the same size distribution, closing the period
+base_d = []
+while sum(base_d) < p['L']:
+    base_d.append(2 * float(polydisperse_radii(1, rng)[0]))
+base_d = np.array(base_d) * p['L'] / sum(base_d)
+L = p['L']
+# --- the flowing grains: as many as fill H at NU_GUESS, dropped from a loose random packing above the base
+mean_area = math.pi / 4 * (1 + 0.2 ** 2 / 3)  # <pi d^2 / 4> for d uniform in [0.8, 1.2]
+n = int(round(NU_GUESS * L * p['H'] / mean_area))
+radii = polydisperse_radii(n, rng)
+loose_height = float(np.sum(np.pi * radii ** 2)) / 0.45 / L
+centres, _, _ = random_loose_packing(radii, 0.45, rng, aspect=L / loose_height)
+base_top = float(base_d.max() / 2)
+cell_height = 3 * loose_height + 20  # far above the layer: nothing wraps around through the top
+O.periodic = True
+O.cell.hSize = Matrix3(L, 0, 0, 0, cell_height, 0, 0, 0, 3 * 1.2)
+
+# stiffness: kn / P_base = kappa with P_base = NU_GUESS (4/pi) g H cos(theta) (weight per unit length)
+P_base = NU_GUESS * 4 / math.pi * g * p['H'] * math.cos(math.radians(p['theta']))
+kn = p['kappa'] * P_base
+mat = O.materials.append(CohesiveTensileMat(kn=kn, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'], restitution=p['e'],
+                                            pullOff=p['Bo'] * m * g))
+x = 0.0
+for dk in base_d:
+    O.bodies.append(disk((x + dk / 2, 0.0), dk / 2, mat, fixed=True))
+    x += dk
+O.bodies.append([disk((c[0], base_top + 1.2 + c[1]), r, mat) for c, r in zip(centres, radii)])
+
+
+def gravity(theta_deg):
+    t = math.radians(theta_deg)
+    return (g * math.sin(t), -g * math.cos(t), 0)
+
+
+O.engines = cohesive_engines(gravity=gravity(p['theta']))
+newton = O.engines[-1]
+O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
+layers = int(math.ceil(1.5 * p['H'])) + 5
+recorder = InclineRecorder(base_top, L, layers)
+
+# --- run: record every record_time; average profiles after the transient; the ramp lowers the slope
+theta = p['theta']
+record_steps = max(1, int(round(p['record_time'] / O.dt)))
+rest_records = 0
+stopping_angle = None
+while O.time < p['duration']:
+    O.run(record_steps, True)
+    if p['protocol'] == 'ramp' and O.time > p['transient']:
+        theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
+        newton.gravity = Vector3(*gravity(theta))
+    recorder.record(theta)
+    if p['protocol'] == 'steady' and O.time >= p['transient']:
+        recorder.accumulate()
+    rest_records = rest_records + 1 if recorder.rows[-1][COLUMNS.index('kinetic_per_grain')] < 1e-6 else 0
+    if rest_records >= 20 and O.time > 20:  # at rest for 20 records: stopped
+        stopping_angle = theta
+        break
+    if theta <= 0:
+        break
+    if len(recorder.rows) % 200 == 0:
+        atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
+        print(f't = {O.time:.0f} / {p["duration"]:g}, theta = {theta:.2f}, U = {recorder.rows[-1][3]:.3f}', flush=True)
+
+atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
+tmp = str(out / 'state.yade.gz') + '.tmp.yade.gz'
+O.save(tmp)
+Path(tmp).replace(out / 'state.yade.gz')
+
+series = np.array(recorder.rows)
+summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
+           'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4]),
+           'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta']))}
+if recorder.snapshots and summary['regime'] != 'stopped':
+    prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, p['theta'], p['Bo'], m, g, d)
+    atomic_write_csv(out / 'profiles.csv', list(prof), np.column_stack(list(prof.values())).tolist())
+    h = surface_height(prof['y'], prof['nu'])
+    mask = bulk_mask(prof['y'], h)
+    summary.update({
+        'snapshots': recorder.snapshots, 'surface': h,
+        'bulk_mu_star': float(np.mean(prof['mu_star'][mask])),
+        'bulk_pressure_over_hydrostatic': float(np.mean(prof['P'][mask] / prof['P_hydrostatic'][mask])),
+        'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
+        'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
+        'surface_velocity': float(np.max(prof['v'][prof['y'] < h])),
+    })
+    try:
+        summary['bagnold_exponent'] = bagnold_exponent(prof['y'], prof['v'], h, (prof['y'] > 3) & (prof['y'] < h))
+    except (RuntimeError, ValueError):
+        summary['bagnold_exponent'] = None
+atomic_write_json(out / 'summary.json', summary)
+print(f"{out.name}: regime {summary['regime']}" + (f", bulk mu* = {summary.get('bulk_mu_star', float('nan')):.4f}"
+                                                    f" (tan theta = {summary['tan_theta']:.4f})" if 'bulk_mu_star' in summary else ''))

@@ -1,0 +1,40 @@
+"""Parameters of the incline scene: defaults, allowed ranges, checks before anything runs."""
+
+# name: (default, check, allowed range as said in the error)
+PARAMETERS = {
+    'theta': (22.0, lambda v: 0 <= v < 90, 'in [0, 90) degrees'),
+    'Bo': (0.0, lambda v: 0 <= v <= 1000, 'in [0, 1000] (Nc / m g)'),
+    'H': (30.0, lambda v: 3 <= v <= 500, 'in [3, 500] diameters (thickness of the layer at rest)'),
+    'L': (40.0, lambda v: 5 <= v <= 2000, 'in [5, 2000] diameters (period along the flow)'),
+    'kappa': (1e4, lambda v: 10 <= v <= 1e7, 'in [10, 1e7] (kn over the pressure at the base)'),
+    'e': (0.1, lambda v: 0 < v <= 1, 'in (0, 1]'),
+    'mu': (0.4, lambda v: 0 <= v <= 10, 'in [0, 10]'),
+    'kt_over_kn': (0.5, lambda v: 0 <= v <= 10, 'in [0, 10]'),
+    'dt_fraction': (1 / 50, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (of the binary contact time)'),
+    'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
+    'duration': (600.0, lambda v: 0 < v <= 1e6, 'in (0, 1e6] (time, in sqrt(d/g))'),
+    'transient': (300.0, lambda v: v >= 0, '>= 0 (time discarded before averaging)'),
+    'record_time': (0.5, lambda v: 0 < v <= 100, 'in (0, 100]'),
+    'protocol': ('steady', lambda v: v in ('steady', 'ramp'), "'steady' or 'ramp'"),
+    'ramp_rate': (0.02, lambda v: 0 < v <= 1, 'in (0, 1] degrees per unit time (ramp: the slope decreases)'),
+    'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/incline/<name>)'),
+}
+
+
+def check(params):
+    """Complete params with defaults and check every value; ValueError names the parameter and its range."""
+    unknown = set(params) - set(PARAMETERS)
+    if unknown:
+        raise ValueError(f'unknown incline parameter(s) {sorted(unknown)}; known: {sorted(PARAMETERS)}')
+    full = {k: params.get(k, default) for k, (default, _, _) in PARAMETERS.items()}
+    for k, (_, ok, allowed) in PARAMETERS.items():
+        if not ok(full[k]):  # NaN fails every comparison, so it is caught here too
+            raise ValueError(f'incline: {k} = {full[k]!r} is out of range: must be {allowed}')
+    if full['protocol'] == 'steady' and full['transient'] >= full['duration']:
+        raise ValueError(f"incline: transient = {full['transient']} must be below duration = {full['duration']}")
+    full['seed'] = int(full['seed'])
+    return full
+
+
+def run_name(p):
+    return f"{p['protocol']}_theta{p['theta']:g}_Bo{p['Bo']:g}_H{p['H']:g}_L{p['L']:g}_s{p['seed']}"

@@ -1,0 +1,70 @@
+"""What the incline records: a time series of the flow, and layer sums for the depth profiles."""
+import math
+
+import numpy as np
+from yade import O
+
+COLUMNS = ['time', 'iter', 'theta', 'mean_velocity', 'kinetic_per_grain', 'max_overlap', 'top']
+SUM_KEYS = ['disk_area', 'mass', 'momentum_x', 'sxx', 'syy', 'sxy']
+
+
+class InclineRecorder:
+    def __init__(self, base_top, length, layers, layer=1.0):
+        self.base_top, self.length, self.layers, self.layer = base_top, length, layers, layer
+        self.rows = []
+        self.sums = {k: np.zeros(layers) for k in SUM_KEYS}
+        self.snapshots = 0
+
+    def layer_of(self, y):
+        j = int(math.floor((y - self.base_top) / self.layer))
+        return j if 0 <= j < self.layers else None
+
+    def record(self, theta):
+        flowing = [b for b in O.bodies if b.dynamic]
+        m = sum(b.state.mass for b in flowing)
+        u = sum(b.state.mass * b.state.vel[0] for b in flowing) / m
+        kin = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in flowing) / len(flowing)
+        overlap = max((i.geom.penetrationDepth for i in O.interactions if i.isReal), default=0.0)
+        top = max(b.state.pos[1] for b in flowing) - self.base_top
+        self.rows.append([O.time, O.iter, theta, u, kin, overlap, top])
+        if not all(math.isfinite(x) for x in (u, kin, overlap)) or overlap > 0.1:
+            raise RuntimeError(f'unstable incline run at t = {O.time:.1f}: overlap {overlap:.3g} d or non-finite '
+                               'velocities; raise kappa or lower dt_fraction')
+
+    def accumulate(self):
+        """Add one snapshot to the layer sums (called in the steady window)."""
+        s, n = self.sums, self.layers
+        mass, mom = np.zeros(n), np.zeros(n)
+        kin = []
+        for b in O.bodies:
+            if not b.dynamic:
+                continue
+            j = self.layer_of(b.state.pos[1])
+            if j is None:
+                continue
+            s['disk_area'][j] += math.pi * b.shape.radius ** 2
+            mass[j] += b.state.mass
+            mom[j] += b.state.mass * b.state.vel[0]
+            kin.append((j, b.state.mass, b.state.vel[0], b.state.vel[1]))
+        v_layer = np.divide(mom, mass, out=np.zeros(n), where=mass > 0)
+        for j, mb, vx, vy in kin:  # kinetic stress, relative to the layer's mean velocity
+            dvx = vx - v_layer[j]
+            s['sxx'][j] += mb * dvx * dvx
+            s['syy'][j] += mb * vy * vy
+            s['sxy'][j] += mb * dvx * vy
+        hs = O.cell.hSize
+        for i in O.interactions:
+            if not i.isReal:
+                continue
+            p1 = O.bodies[i.id1].state.pos
+            l = O.bodies[i.id2].state.pos + hs * i.cellDist - p1
+            j = self.layer_of(p1[1] + 0.5 * l[1])
+            if j is None:
+                continue
+            f = i.phys.normalForce + i.phys.shearForce  # on body 2
+            s['sxx'][j] += f[0] * l[0]
+            s['syy'][j] += f[1] * l[1]
+            s['sxy'][j] += f[0] * l[1]
+        s['mass'] += mass
+        s['momentum_x'] += mom
+        self.snapshots += 1
