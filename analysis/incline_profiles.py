@@ -22,9 +22,10 @@ def profiles(sums, snapshots, length, layer, theta_deg, bond, grain_mass=1.0, g=
         I = rate * np.sqrt(grain_mass / P)
         eta = bond * grain_mass * g / (P * d)
     y = (np.arange(len(nu)) + 0.5) * layer
-    # weight of what lies above each layer's middle, per unit length, projected on the normal
+    # the weight (projected on the normal, per unit length) of the grains whose centre lies above a
+    # plane, averaged over the planes in the layer: the layers above, plus the in-layer share
     mass_per_layer = sums['mass'] / snapshots
-    above = np.cumsum(mass_per_layer[::-1])[::-1] - 0.5 * mass_per_layer
+    above = np.cumsum(mass_per_layer[::-1])[::-1] - mass_per_layer + sums['mass_above_in_layer'] / snapshots
     hydro = above * g * np.cos(np.radians(theta_deg)) / length
     return {'y': y, 'nu': nu, 'v': v, 'sxx': sxx, 'syy': syy, 'sxy': sxy, 'P': P, 'tau': tau, 'mu_star': mu,
             'shear_rate': rate, 'I': I, 'eta': eta, 'P_hydrostatic': hydro}

@@ -90,7 +90,7 @@ while O.time < p['duration']:
     if p['protocol'] == 'steady' and O.time >= p['transient']:
         recorder.accumulate()
     rest_records = rest_records + 1 if recorder.rows[-1][COLUMNS.index('kinetic_per_grain')] < 1e-6 else 0
-    if rest_records >= 20 and O.time > 20:  # at rest for 20 records: stopped
+    if rest_records >= 20 and O.time > max(20.0, p['transient']):  # at rest for 20 records: stopped
         stopping_angle = theta
         break
     if theta <= 0:
@@ -108,15 +108,15 @@ series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
            'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4]),
            'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta']))}
-if recorder.snapshots and summary['regime'] != 'stopped':
+if recorder.snapshots:  # also at rest: the static profile must be exactly hydrostatic
     prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, p['theta'], p['Bo'], m, g, d)
     atomic_write_csv(out / 'profiles.csv', list(prof), np.column_stack(list(prof.values())).tolist())
     h = surface_height(prof['y'], prof['nu'])
     mask = bulk_mask(prof['y'], h)
     summary.update({
         'snapshots': recorder.snapshots, 'surface': h,
-        'bulk_mu_star': float(np.mean(prof['mu_star'][mask])),
-        'bulk_pressure_over_hydrostatic': float(np.mean(prof['P'][mask] / prof['P_hydrostatic'][mask])),
+        'bulk_mu_star': float(np.sum(prof['tau'][mask]) / np.sum(prof['P'][mask])),
+        'bulk_pressure_over_hydrostatic': float(np.sum(prof['P'][mask]) / np.sum(prof['P_hydrostatic'][mask])),
         'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
         'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
         'surface_velocity': float(np.max(prof['v'][prof['y'] < h])),

@@ -5,7 +5,7 @@ import numpy as np
 from yade import O
 
 COLUMNS = ['time', 'iter', 'theta', 'mean_velocity', 'kinetic_per_grain', 'max_overlap', 'top']
-SUM_KEYS = ['disk_area', 'mass', 'momentum_x', 'sxx', 'syy', 'sxy']
+SUM_KEYS = ['disk_area', 'mass', 'mass_above_in_layer', 'momentum_x', 'sxx', 'syy', 'sxy']
 
 
 class InclineRecorder:
@@ -18,6 +18,19 @@ class InclineRecorder:
     def layer_of(self, y):
         j = int(math.floor((y - self.base_top) / self.layer))
         return j if 0 <= j < self.layers else None
+
+    def branch_shares(self, ya, yb):
+        """(layer, fraction of the branch from height ya to yb inside it) for the layers it crosses."""
+        lo, hi = sorted(((ya - self.base_top) / self.layer, (yb - self.base_top) / self.layer))
+        if hi - lo < 1e-12:
+            j = int(math.floor(lo))
+            return [(j, 1.0)] if 0 <= j < self.layers else []
+        out = []
+        for j in range(max(0, int(math.floor(lo))), min(self.layers, int(math.floor(hi)) + 1)):
+            inside = min(hi, j + 1) - max(lo, j)
+            if inside > 0:
+                out.append((j, inside / (hi - lo)))
+        return out
 
     def record(self, theta):
         flowing = [b for b in O.bodies if b.dynamic]
@@ -43,6 +56,8 @@ class InclineRecorder:
             if j is None:
                 continue
             s['disk_area'][j] += math.pi * b.shape.radius ** 2
+            # for the layer average of the weight above a plane: the share of the layer lying below this centre
+            s['mass_above_in_layer'][j] += b.state.mass * ((b.state.pos[1] - self.base_top) / self.layer - j)
             mass[j] += b.state.mass
             mom[j] += b.state.mass * b.state.vel[0]
             kin.append((j, b.state.mass, b.state.vel[0], b.state.vel[1]))
@@ -52,19 +67,19 @@ class InclineRecorder:
             s['sxx'][j] += mb * dvx * dvx
             s['syy'][j] += mb * vy * vy
             s['sxy'][j] += mb * dvx * vy
+        # contact stress: each contact's f (x) l shared among the layers its branch crosses, in proportion
+        # to the length of branch inside each (Irving-Kirkwood with a uniform weight along the branch)
         hs = O.cell.hSize
         for i in O.interactions:
             if not i.isReal:
                 continue
             p1 = O.bodies[i.id1].state.pos
             l = O.bodies[i.id2].state.pos + hs * i.cellDist - p1
-            j = self.layer_of(p1[1] + 0.5 * l[1])
-            if j is None:
-                continue
             f = i.phys.normalForce + i.phys.shearForce  # on body 2
-            s['sxx'][j] += f[0] * l[0]
-            s['syy'][j] += f[1] * l[1]
-            s['sxy'][j] += f[0] * l[1]
+            for j, w in self.branch_shares(p1[1], p1[1] + l[1]):
+                s['sxx'][j] += w * f[0] * l[0]
+                s['syy'][j] += w * f[1] * l[1]
+                s['sxy'][j] += w * f[0] * l[1]
         s['mass'] += mass
         s['momentum_x'] += mom
         self.snapshots += 1

@@ -181,6 +181,9 @@ summary = {
     # and blows up with cohesion, where sigma_yy can come close to zero)
     'mu_star': friction_from_stress(series['time'], series['int_sxy'], series['int_syy'], window),
 }
+# I from the mean pressure (the instantaneous sigma_yy of a cohesive sample can reach zero)
+if summary['stress_time_mean']:
+    summary['I_from_mean_stress'] = rate * math.sqrt(m / summary['stress_time_mean']['syy'])
 atomic_write_json(summary_file, summary)
 mu = summary['mu_star']
 print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}")

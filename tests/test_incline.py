@@ -1,0 +1,60 @@
+"""Flows down a rough incline (yade_scripts/incline.py) on a small layer (H = 10 d, L = 20 d, kn/P_base = 1e3)."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import REPO, YADE
+
+SCENE = REPO / 'yade_scripts' / 'incline.py'
+SMALL = {'H': 10, 'L': 20, 'kappa': 1e3}
+
+
+def run_incline(out, **params):
+    args = [f'{k}={v}' for k, v in {**SMALL, **params}.items()] + [f'out={out}']
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), *args], capture_output=True, text=True, timeout=1800,
+                          env=dict(os.environ, OMP_NUM_THREADS='1'))
+    assert proc.returncode == 0 and (out / 'summary.json').exists(), proc.stdout[-3000:] + proc.stderr[-3000:]
+    summary = json.loads((out / 'summary.json').read_text())
+    prof = np.genfromtxt(out / 'profiles.csv', delimiter=',', names=True) if (out / 'profiles.csv').exists() else None
+    return summary, prof
+
+
+@pytest.fixture(scope='module')
+def steady_flow(tmp_path_factory):
+    return run_incline(tmp_path_factory.mktemp('incline') / 'steady', theta=21, duration=300, transient=150)
+
+
+def test_steady_flow_is_reported_steady(steady_flow):
+    assert steady_flow[0]['regime'] == 'steady'
+
+
+def test_stress_profile_is_hydrostatic_and_bulk_friction_is_tan_theta(steady_flow):
+    summary, prof = steady_flow
+    assert summary['bulk_pressure_over_hydrostatic'] == pytest.approx(1.0, abs=0.05)
+    assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=0.02)
+
+
+def test_cohesionless_inertial_number_is_uniform_in_bulk_bagnold(steady_flow):
+    summary, _ = steady_flow
+    assert summary['bulk_I_std'] < 0.1 * summary['bulk_I_mean']
+    print(f"Bagnold exponent fitted on H = 10: {summary['bagnold_exponent']:.3f} (theory 1.5)")
+    assert 1.0 < summary['bagnold_exponent'] < 2.0
+
+
+def test_slope_below_stopping_angle_stops_and_rest_stress_is_exactly_hydrostatic(tmp_path):
+    summary, prof = run_incline(tmp_path / 'stop', theta=12, duration=200, transient=40)
+    assert summary['regime'] == 'stopped' and summary['time'] < 200
+    # at rest the layer stresses balance the weight exactly: a check of the stress measurement itself
+    assert summary['bulk_pressure_over_hydrostatic'] == pytest.approx(1.0, abs=1e-3)
+    assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=5e-3)  # the last creep included
+
+
+def test_bad_incline_parameter_stops_before_anything_runs(tmp_path):
+    out = tmp_path / 'bad'
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), 'theta=95', f'out={out}'], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode != 0 and 'theta = 95.0 is out of range: must be in [0, 90) degrees' in proc.stdout + proc.stderr
+    assert not out.exists()
