@@ -60,3 +60,15 @@ def test_bad_incline_parameter_stops_before_anything_runs(tmp_path):
                           text=True, timeout=120)
     assert proc.returncode != 0 and 'theta = 95.0 is out of range: must be in [0, 90) degrees' in proc.stdout + proc.stderr
     assert not out.exists()
+
+
+def test_ramp_lowers_slope_until_flow_stops_and_reports_stopping_angle(tmp_path):
+    out = tmp_path / 'ramp'
+    summary, _ = run_incline(out, protocol='ramp', theta=21, ramp_rate=0.05, duration=400, transient=100)
+    assert summary['regime'] == 'stopped'
+    series = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
+    ramp = series['time'] > 100
+    # the slope follows theta(t) = 21 - rate (t - transient) while the flow goes on
+    assert np.allclose(series['theta'][ramp], 21 - 0.05 * (series['time'][ramp] - 100), atol=0.05 * 0.6)
+    print(f"stopping angle on the 0.05 deg/time ramp, H = 10: {summary['stopping_angle']:.2f} deg")
+    assert 5 < summary['stopping_angle'] < 21
