@@ -1,4 +1,5 @@
 """Parameters of the incline scene: defaults, allowed ranges, checks before anything runs."""
+from scene_params import check_ranges
 
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
@@ -23,13 +24,7 @@ PARAMETERS = {
 
 def check(params):
     """Complete params with defaults and check every value; ValueError names the parameter and its range."""
-    unknown = set(params) - set(PARAMETERS)
-    if unknown:
-        raise ValueError(f'unknown incline parameter(s) {sorted(unknown)}; known: {sorted(PARAMETERS)}')
-    full = {k: params.get(k, default) for k, (default, _, _) in PARAMETERS.items()}
-    for k, (_, ok, allowed) in PARAMETERS.items():
-        if not ok(full[k]):  # NaN fails every comparison, so it is caught here too
-            raise ValueError(f'incline: {k} = {full[k]!r} is out of range: must be {allowed}')
+    full = check_ranges(PARAMETERS, params, 'incline')
     if full['protocol'] == 'steady' and full['transient'] >= full['duration']:
         raise ValueError(f"incline: transient = {full['transient']} must be below duration = {full['duration']}")
     full['seed'] = int(full['seed'])

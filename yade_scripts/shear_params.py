@@ -1,4 +1,6 @@
 """Parameters of the plane shear scene: defaults (the paper's), allowed ranges, checks before anything runs."""
+from scene_params import check_ranges
+
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
     'I': (0.05, lambda v: 0 < v <= 1, 'in (0, 1]'),
@@ -22,14 +24,7 @@ PARAMETERS = {
 
 def check(params):
     """Complete params with defaults and check every value; ValueError names the parameter and its range."""
-    unknown = set(params) - set(PARAMETERS)
-    if unknown:
-        raise ValueError(f'unknown plane-shear parameter(s) {sorted(unknown)}; known: {sorted(PARAMETERS)}')
-    full = {k: params.get(k, default) for k, (default, _, _) in PARAMETERS.items()}
-    for k, (_, ok, allowed) in PARAMETERS.items():
-        v = full[k]
-        if not ok(v):  # NaN fails every comparison, so it is caught here too
-            raise ValueError(f'plane shear: {k} = {v!r} is out of range: must be {allowed}')
+    full = check_ranges(PARAMETERS, params, 'plane shear')
     if full['transient_strain'] >= full['strain']:
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
     for k in ('n', 'seed'):
