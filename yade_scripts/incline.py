@@ -21,7 +21,7 @@ from disks import disk
 from incline_params import PARAMETERS, check, run_name
 from incline_recorder import COLUMNS, InclineRecorder
 from packing import polydisperse_radii, random_loose_packing
-from run_io import REPO, atomic_write_csv, atomic_write_json, provenance
+from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance
 from scene_params import read_params
 
 p = read_params(PARAMETERS, check)
@@ -100,9 +100,7 @@ while O.time < p['duration']:
         print(f't = {O.time:.0f} / {p["duration"]:g}, theta = {theta:.2f}, U = {recorder.rows[-1][3]:.3f}', flush=True)
 
 atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
-tmp = str(out / 'state.yade.gz') + '.tmp.yade.gz'
-O.save(tmp)
-Path(tmp).replace(out / 'state.yade.gz')
+atomic_save_state(out / 'state.yade.gz')
 
 series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,

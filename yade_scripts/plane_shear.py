@@ -22,7 +22,7 @@ from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
 from scene_params import read_params
-from run_io import REPO, atomic_write_csv, atomic_write_json, provenance, read_csv
+from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance, read_csv
 from shear_params import PARAMETERS, check, run_name
 from shear_recorder import COLUMNS, ShearRecorder
 
@@ -52,9 +52,7 @@ def checkpoint(recorder):
     atomic_write_csv(series_file, COLUMNS, recorder.rows)
     atomic_write_csv(profile_file, ['strain'] + [f'layer{j}' for j in range(LAYERS)],
                      [[strain] + v for strain, (_, v) in recorder.profiles])
-    tmp = str(state_file) + '.tmp.yade.gz'
-    O.save(tmp)
-    Path(tmp).replace(state_file)
+    atomic_save_state(state_file)
 
 
 if state_file.exists():  # --- continue an unfinished run ------------------------------------------

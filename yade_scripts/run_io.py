@@ -43,6 +43,15 @@ def read_csv(path):
     return data
 
 
+def atomic_save_state(path):
+    """O.save to a temporary name, then rename: a state file that exists is complete."""
+    from yade import O
+    path = Path(path)
+    tmp = path.with_name(path.name + '.tmp.yade.gz')
+    O.save(str(tmp))
+    os.replace(tmp, path)
+
+
 def provenance():
     """YADE version and git revision of this checkout (with a -dirty mark)."""
     try:
