@@ -15,6 +15,15 @@ help:
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), 1 and 2 threads, n = 1000 and 4000"
+	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
+	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
+	@echo "make ramps        incline ramps lowering the slope from RAMP=\"Bo:theta ...\" until the flow stops (RAMP_RATE)"
+	@echo "make law          fits mu*(I) = mu_s* + b I and nu(I) = nu_max - a I per eta: RESULTS/law.json, law.csv"
+	@echo "make figures      the paper's Fig. 2 and 3 and nu, z against I, in RESULTS/figures (PNG and PDF)"
+	@echo "make report       RESULTS/report.md: the law, how it was obtained, the figures (runs what is missing)"
+	@echo "make shear-table  the shear campaign as a yade-batch table"
+	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
+	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
 setup: deps yade plugin
@@ -51,3 +60,95 @@ clean:
 bench-shear: plugin
 	@for rep in 1 2 3; do for n in 1000 4000; do for j in 1 2; do \
 	  bin/yade -j $$j -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; done; done; done
+
+# ---- campaigns -----------------------------------------------------------------------------------
+# Each run is its output directory; its summary.json (written last, atomically) is the file target,
+# so `make -j 2 shear` runs points in parallel, an interrupted campaign resumes (an unfinished run
+# continues from its last checkpoint) and a finished run is never recomputed. A run's directory name
+# holds every setting that differs between runs, so changed inputs are new targets.
+RESULTS ?= runs/campaign
+ETA ?= 0 10 30 50 70
+I ?= 0.01 0.025 0.05 0.1 0.2 0.3
+N ?= 1000
+STRAIN ?= 10
+TRANSIENT ?= 4
+SHEAR_OPTS ?=
+empty :=
+space := $(empty) $(empty)
+opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
+SHEAR_DIR := $(RESULTS)/shear_n$(N)_strain$(STRAIN)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
+SHEAR_RUNS := $(foreach e,$(ETA),$(foreach i,$(I),$(SHEAR_DIR)/I$(i)_eta$(e)/summary.json))
+
+# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta
+INCLINE ?= 0:22 50:30 100:34 200:38
+RAMP ?= 0:24 50:32 100:36 200:40
+H ?= 30
+LENGTH ?= 40
+KAPPA_INCLINE ?= 1e3
+DURATION ?= 600
+TRANSIENT_TIME ?= 300
+RAMP_RATE ?= 0.02
+RAMP_TRANSIENT ?= 100
+INCLINE_OPTS ?=
+INCLINE_DIR := $(RESULTS)/incline_H$(H)_L$(LENGTH)_k$(KAPPA_INCLINE)$(call opts_tag,$(INCLINE_OPTS))
+pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
+INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))/summary.json)
+RAMP_RUNS := $(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))/summary.json)
+ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
+progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
+
+.PHONY: shear incline ramps runs law figures report campaign quick shear-table
+shear: $(SHEAR_RUNS)
+incline: $(INCLINE_RUNS)
+ramps: $(RAMP_RUNS)
+runs: $(ALL_RUNS)
+
+$(SHEAR_DIR)/%/summary.json: | plugin
+	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(subst _eta, eta=,$(patsubst I%,I=%,$*)) \
+	  n=$(N) strain=$(STRAIN) transient_strain=$(TRANSIENT) $(SHEAR_OPTS) out=$(@D) > $(@D).log 2>&1 \
+	  || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+	$(call progress,$(SHEAR_RUNS))
+
+$(INCLINE_DIR)/steady_%/summary.json: | plugin
+	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
+	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) \
+	  out=$(@D) > $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+	$(call progress,$(INCLINE_RUNS))
+
+$(INCLINE_DIR)/ramp_%/summary.json: | plugin
+	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py protocol=ramp $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
+	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) ramp_rate=$(RAMP_RATE) transient=$(RAMP_TRANSIENT) duration=1e5 \
+	  $(INCLINE_OPTS) out=$(@D) > $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+	$(call progress,$(RAMP_RUNS))
+
+# the same shear runs as a yade-batch table: bin/yade-batch -j 2 <table> yade_scripts/plane_shear.py
+shear-table:
+	@mkdir -p $(SHEAR_DIR)
+	@{ echo "I eta n strain transient_strain $(foreach o,$(SHEAR_OPTS),$(word 1,$(subst =, ,$(o)))) out"; \
+	  $(foreach e,$(ETA),$(foreach i,$(I),echo "$(i) $(e) $(N) $(STRAIN) $(TRANSIENT) $(foreach o,$(SHEAR_OPTS),$(word 2,$(subst =, ,$(o)))) $(SHEAR_DIR)/I$(i)_eta$(e)";)) \
+	} > $(SHEAR_DIR)/campaign.table; echo $(SHEAR_DIR)/campaign.table
+
+# analysis: the law table, the figures, the report; each remade when a run it reads is newer
+$(RESULTS)/law.json: $(SHEAR_RUNS)
+	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv
+
+$(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
+	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) && touch $@
+
+$(RESULTS)/report.md: $(RESULTS)/figures/.done
+	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@
+
+law: $(RESULTS)/law.json
+figures: $(RESULTS)/figures/.done
+report: $(RESULTS)/report.md
+campaign: report
+
+# everything end to end in a few minutes (what `make test` exercises)
+QUICK := N=200 ETA="0 30" I="0.05 0.1 0.2" STRAIN=3 TRANSIENT=1 \
+  INCLINE="0:21 20:32" RAMP="0:21" H=10 LENGTH=20 DURATION=120 TRANSIENT_TIME=60 RAMP_TRANSIENT=30 RAMP_RATE=0.1
+QUICK_RESULTS ?= runs/quick
+quick:
+	$(MAKE) --no-print-directory report $(QUICK) RESULTS=$(QUICK_RESULTS)

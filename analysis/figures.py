@@ -1,8 +1,15 @@
-"""Figures from plane-shear runs: mu*(I) per eta with the fitted law (paper, Fig. 2a), and nu(I).
+"""The paper's figures from saved runs (PNG and PDF):
 
-    python3 -m analysis.figures runs/shear figures/    writes shear_law.png and shear_law.pdf
+    python3 -m analysis.figures --shear SHEAR_DIR [--incline INCLINE_DIR] --out FIG_DIR
+
+fig2a_mu_of_I       mu*(I) per eta, with the fitted law (open symbols: runs not steady, left out of the fit)
+fig2b_law_params    mu_s*(eta) and b(eta) with their standard errors
+fig2cf_mu_of_eta    mu* against eta at I = 0.01, 0.025, 0.05, 0.1: the plane-shear law against the incline layers
+fig3_incline        velocity v(y) and inertial number I(y) profiles for each Bo_g and slope
+nu_z_of_I           solid fraction and coordination number against I, per eta
 """
-import sys
+import argparse
+import json
 from pathlib import Path
 
 import matplotlib
@@ -11,35 +18,179 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.law import fit_linear, load_summaries, points  # noqa: E402
+from analysis.incline_profiles import bulk_mask  # noqa: E402
+from analysis.law import fit_linear, law_table, load_runs, points  # noqa: E402
+
+FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
+I_BAND = 0.25  # incline layers within +-25 % of the target I are compared with the law at that I
 
 
-def shear_law_figure(summaries, out_dir):
+def save(fig, out_dir, name):
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    fig, (ax_mu, ax_nu) = plt.subplots(1, 2, figsize=(9, 3.8))
-    for (eta, (I, mu, err)), (_, (_, nu, nerr)) in zip(points(summaries, 'mu_star').items(), points(summaries, 'nu').items()):
-        line = ax_mu.errorbar(I, mu, yerr=err, fmt='o', capsize=2, label=f'η = {eta:g}')
-        ax_nu.errorbar(I, nu, yerr=nerr, fmt='o', capsize=2, color=line[0].get_color(), label=f'η = {eta:g}')
-        if len(I) >= 2:
-            f = fit_linear(I, mu, err)
-            x = np.linspace(0, I.max() * 1.05, 50)
-            ax_mu.plot(x, f['intercept'] + f['slope'] * x, '-', color=line[0].get_color(), lw=1)
-    ax_mu.set_xlabel('inertial number I = γ̇ √(m/P)')
-    ax_mu.set_ylabel('effective friction μ* = τ/P')
-    ax_nu.set_xlabel('inertial number I')
-    ax_nu.set_ylabel('solid fraction ν')
-    for ax in (ax_mu, ax_nu):
-        ax.set_xlim(left=0)
-        ax.legend(fontsize=8)
     fig.tight_layout()
     for ext in ('png', 'pdf'):
-        fig.savefig(out_dir / f'shear_law.{ext}', dpi=150)
+        fig.savefig(out_dir / f'{name}.{ext}', dpi=150)
     plt.close(fig)
-    return out_dir / 'shear_law.png'
+    return out_dir / f'{name}.png'
+
+
+def colours(keys):
+    cmap = plt.get_cmap('viridis')
+    keys = list(keys)
+    return {k: cmap(i / max(1, len(keys) - 1) * 0.9) for i, k in enumerate(keys)}
+
+
+def fig2a(runs, out_dir):
+    fig, ax = plt.subplots(figsize=(5, 4))
+    steady, unsteady = points(runs, 'mu_star', steady=True), points(runs, 'mu_star', steady=False)
+    col = colours(sorted(set(steady) | set(unsteady)))
+    for eta, c in col.items():
+        if eta in steady:
+            I, mu, err = steady[eta]
+            ax.errorbar(I, mu, yerr=err, fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
+            if len(I) >= 2:
+                f = fit_linear(I, mu, err)
+                x = np.linspace(0, I.max() * 1.05, 50)
+                ax.plot(x, f['intercept'] + f['slope'] * x, '-', color=c, lw=1)
+        if eta in unsteady:
+            I, mu, err = unsteady[eta]
+            ax.errorbar(I, mu, yerr=err, fmt='o', mfc='none', color=c, capsize=2,
+                        label=None if eta in steady else f'η = {eta:g} (not steady)')
+    ax.set_xlabel('inertial number I = γ̇ √(m/P)')
+    ax.set_ylabel('effective friction μ* = τ/P')
+    ax.set_xlim(left=0)
+    ax.legend(fontsize=8)
+    return save(fig, out_dir, 'fig2a_mu_of_I')
+
+
+def fig2b(table, out_dir):
+    fig, ax = plt.subplots(figsize=(5, 4))
+    eta = np.array(list(table))
+    ax.errorbar(eta, [table[e]['mu_s'] for e in eta], yerr=[table[e]['mu_s_err'] for e in eta], fmt='s', capsize=2,
+                label='μs*')
+    ax.errorbar(eta, [table[e]['b'] for e in eta], yerr=[table[e]['b_err'] for e in eta], fmt='o', capsize=2, label='b')
+    ax.set_xlabel('cohesion number η = Nc/(P d)')
+    ax.set_ylabel('law parameters (dimensionless)')
+    ax.legend(fontsize=8)
+    return save(fig, out_dir, 'fig2b_law_params')
+
+
+def nu_z(runs, out_dir):
+    fig, (ax_nu, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
+    nu, z = points(runs, 'nu'), points(runs, 'z')
+    col = colours(nu)
+    for eta, c in col.items():
+        ax_nu.errorbar(*nu[eta][:2], yerr=nu[eta][2], fmt='o-', color=c, capsize=2, label=f'η = {eta:g}')
+        ax_z.errorbar(*z[eta][:2], yerr=z[eta][2], fmt='o-', color=c, capsize=2, label=f'η = {eta:g}')
+    for ax, label in ((ax_nu, 'solid fraction ν'), (ax_z, 'coordination number z (all disks)')):
+        ax.set_xlabel('inertial number I')
+        ax.set_ylabel(label)
+        ax.set_xlim(left=0)
+        ax.legend(fontsize=8)
+    return save(fig, out_dir, 'nu_z_of_I')
+
+
+def load_incline(root):
+    """[(summary, {window label: profiles dict})] for every finished incline run under root."""
+    out = []
+    for s_path in sorted(Path(root).rglob('summary.json')) if root else []:
+        s = json.loads(s_path.read_text())
+        profs = {}
+        steady_file, ramp_file = s_path.parent / 'profiles.csv', s_path.parent / 'profiles_ramp.csv'
+        if steady_file.exists():
+            data = np.genfromtxt(steady_file, delimiter=',', names=True)
+            profs[s['params']['theta']] = {k: data[k] for k in data.dtype.names}
+        if ramp_file.exists():
+            data = np.genfromtxt(ramp_file, delimiter=',', names=True)
+            for lo in np.unique(data['theta_from'])[::-1]:
+                rows = data['theta_from'] == lo
+                mid = 0.5 * (lo + data['theta_to'][rows][0])
+                profs[round(float(mid), 2)] = {k: data[k][rows] for k in data.dtype.names}
+        out.append((s, profs))
+    return out
+
+
+def surface_of(prof):
+    from analysis.incline_profiles import surface_height
+    return surface_height(prof['y'], prof['nu'])
+
+
+def incline_layers(incline):
+    """Bulk layers of every flowing incline profile: arrays I, eta, mu* (= tau/P, tan theta when steady)."""
+    I, eta, mu = [], [], []
+    for s, profs in incline:
+        for prof in profs.values():
+            mask = bulk_mask(prof['y'], surface_of(prof)) & (prof['I'] > 1e-3)
+            I.extend(prof['I'][mask])
+            eta.extend(prof['eta'][mask])
+            mu.extend(prof['mu_star'][mask])
+    return np.array(I), np.array(eta), np.array(mu)
+
+
+def fig2cf(table, incline, out_dir):
+    fig, axes = plt.subplots(1, len(FIG2CF_I), figsize=(3.2 * len(FIG2CF_I), 3.4), sharey=True)
+    eta = np.array(list(table), dtype=float)
+    layer_I, layer_eta, layer_mu = incline_layers(incline)
+    for ax, I in zip(axes, FIG2CF_I):
+        law = np.array([table[e]['mu_s'] + table[e]['b'] * I for e in table])
+        # errors of mu_s and b combined as if independent (they are anti-correlated: an overestimate)
+        err = np.array([np.hypot(table[e]['mu_s_err'], I * table[e]['b_err']) for e in table])
+        ax.errorbar(eta, law, yerr=err, fmt='s-', capsize=2, label='plane shear law')
+        near = np.abs(layer_I / I - 1) < I_BAND
+        if np.any(near):
+            ax.plot(layer_eta[near], layer_mu[near], '.', alpha=0.5, label='incline layers')
+        ax.set_title(f'I = {I:g} (incline: ±{I_BAND:.0%})', fontsize=9)
+        ax.set_xlabel('cohesion number η')
+    axes[0].set_ylabel('effective friction μ*')
+    axes[0].legend(fontsize=8)
+    return save(fig, out_dir, 'fig2cf_mu_of_eta')
+
+
+def fig3(incline, out_dir, max_slopes=4):
+    fig, (ax_v, ax_i) = plt.subplots(1, 2, figsize=(9, 4.2))
+    bonds = sorted({s['params']['Bo'] for s, _ in incline})
+    col = colours(bonds)
+    styles = ['-', '--', ':', '-.']
+    for s, profs in incline:
+        flowing = [(th, p) for th, p in sorted(profs.items(), reverse=True) if np.nanmax(np.abs(p['v'])) > 1e-2]
+        for k, (th, prof) in enumerate(flowing[::max(1, len(flowing) // max_slopes)][:max_slopes]):
+            inside = prof['y'] < surface_of(prof)
+            label = f"Bo = {s['params']['Bo']:g}, θ = {th:g}°"
+            ax_v.plot(prof['v'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']], label=label)
+            ax_i.plot(prof['I'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']])
+    ax_v.set_xlabel('velocity v(y) / √(g d)')
+    ax_i.set_xlabel('inertial number I(y)')
+    for ax in (ax_v, ax_i):
+        ax.set_ylabel('height above the base y / d')
+    ax_i.set_xlim(0, 0.5)
+    ax_v.legend(fontsize=7)
+    return save(fig, out_dir, 'fig3_incline')
+
+
+def all_figures(shear_dir, incline_dir, out_dir):
+    runs = load_runs(shear_dir)
+    table = law_table(runs)
+    made = [fig2a(runs, out_dir), nu_z(runs, out_dir)]
+    if table:
+        made.append(fig2b(table, out_dir))
+    incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
+    if incline:
+        made.append(fig3(incline, out_dir))
+        if table:
+            made.append(fig2cf(table, incline, out_dir))
+    return made
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--shear', required=True, help='directory with finished plane-shear runs')
+    ap.add_argument('--incline', help='directory with finished incline runs')
+    ap.add_argument('--out', required=True, help='directory for the figures')
+    args = ap.parse_args(argv)
+    for path in all_figures(args.shear, args.incline, args.out):
+        print(path)
 
 
 if __name__ == '__main__':
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    print(shear_law_figure(load_summaries(sys.argv[1]), sys.argv[2]))
+    main()

@@ -1,8 +1,15 @@
-"""The constitutive law from plane-shear runs: mu*(I) = mu_s* + b I for each eta (paper, eq. 4).
+"""The constitutive law from plane-shear runs: mu*(I) = mu_s* + b I and nu(I) = nu_max - a I for each eta
+(paper, eq. 4).
 
-    python3 -m analysis.law runs/shear [--out law.json]   prints the table and writes it as JSON
+    python3 -m analysis.law RUNS_DIR [--out law.json] [--csv law.csv]   prints the table, writes it
+
+Steady-state rule (per run): the first transient_strain strain units are discarded (the scene does it
+and states it in summary.json); a run then counts as steady when its time-averaged sigma_yy matches the
+imposed pressure, |<sigma_yy>/P - 1| <= max(PRESSURE_TOLERANCE, 3 err), i.e. the height has stopped
+drifting on average. Runs that fail it are listed, drawn open in the figures and left out of the fits.
 """
 import argparse
+import csv
 import json
 import sys
 from pathlib import Path
@@ -11,16 +18,55 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import curve_fit
 
-
-def load_summaries(root):
-    """Every finished run under root (a directory holding summary.json), as a list of dicts."""
-    return [json.loads(p.read_text()) for p in sorted(Path(root).rglob('summary.json'))]
+PRESSURE_TOLERANCE = 0.03
 
 
-def points(summaries, quantity='mu_star'):
-    """{eta: (I, value, err)} sorted by I; quantity 'mu_star' (from the mean stresses) or a steady column."""
+def load_runs(root):
+    """Every finished run under root (a directory holding summary.json), with its params.json."""
+    runs = []
+    for p in sorted(Path(root).rglob('summary.json')):
+        s = json.loads(p.read_text())
+        params_file = p.parent / 'params.json'
+        s['provenance'] = json.loads(params_file.read_text()) if params_file.exists() else {}
+        s['dir'] = str(p.parent)
+        runs.append(s)
+    return runs
+
+
+load_summaries = load_runs  # the older name
+
+
+def is_steady(run, tolerance=PRESSURE_TOLERANCE):
+    """The pressure balance of the steady-state rule (module docstring)."""
+    syy = run['mu_star'].get('syy')
+    if not syy:
+        return True  # a run without the stress record (synthetic data): nothing to check
+    return abs(syy['mean'] - 1.0) <= max(tolerance, 3 * syy['err'])
+
+
+def provenance_check(runs):
+    """Warnings for runs that mix code revisions, come from a modified checkout, or mix settings that the
+    law should not depend on (n, kappa, dt_fraction, gp)."""
+    warnings = []
+    revisions = {r['provenance'].get('git_revision', 'unknown') for r in runs}
+    if len(revisions) > 1:
+        warnings.append(f'runs from {len(revisions)} code revisions: {sorted(revisions)}')
+    if any(rev.endswith('-dirty') for rev in revisions):
+        warnings.append('some runs come from a checkout with uncommitted changes')
+    for k in ('n', 'kappa', 'dt_fraction', 'gp'):
+        values = {r['params'].get(k) for r in runs}
+        if len(values) > 1:
+            warnings.append(f'runs mix {k} = {sorted(values, key=str)}')
+    return warnings
+
+
+def points(runs, quantity='mu_star', steady=None):
+    """{eta: (I, value, err)} sorted by I; quantity 'mu_star' (from the mean stresses) or a steady column.
+    steady: None = every run, True/False = only the runs that pass / fail the steady-state rule."""
     by_eta = {}
-    for s in summaries:
+    for s in runs:
+        if steady is not None and is_steady(s) != steady:
+            continue
         q = s['mu_star'] if quantity == 'mu_star' else s['steady'][quantity]
         by_eta.setdefault(s['params']['eta'], []).append((s['params']['I'], q['mean'], q['err']))
     return {eta: tuple(np.array(c) for c in zip(*sorted(rows))) for eta, rows in sorted(by_eta.items())}
@@ -38,35 +84,70 @@ def fit_linear(x, y, err):
             'p_value': float(stats.chi2.sf(chi2, dof)) if dof > 0 else float('nan'), 'points': int(len(x))}
 
 
-def law_table(summaries):
-    """Per eta: mu_s*, b from mu*(I), and nu_max, a from nu(I) = nu_max - a I."""
-    mu, nu = points(summaries, 'mu_star'), points(summaries, 'nu')
+def law_table(runs):
+    """Per eta, from the steady runs: mu_s*, b from mu*(I), and nu_max, a from nu(I) = nu_max - a I."""
+    mu, nu = points(runs, 'mu_star', steady=True), points(runs, 'nu', steady=True)
     table = {}
     for eta in mu:
         if len(mu[eta][0]) < 2:
             continue
         fm, fn = fit_linear(*mu[eta]), fit_linear(*nu[eta])
         table[eta] = {'mu_s': fm['intercept'], 'mu_s_err': fm['intercept_err'], 'b': fm['slope'], 'b_err': fm['slope_err'],
-                      'mu_chi2_per_dof': fm['chi2_per_dof'], 'nu_max': fn['intercept'], 'nu_max_err': fn['intercept_err'],
-                      'a': -fn['slope'], 'a_err': fn['slope_err'], 'points': fm['points']}
+                      'mu_chi2_per_dof': fm['chi2_per_dof'], 'mu_p_value': fm['p_value'],
+                      'nu_max': fn['intercept'], 'nu_max_err': fn['intercept_err'], 'a': -fn['slope'], 'a_err': fn['slope_err'],
+                      'nu_chi2_per_dof': fn['chi2_per_dof'], 'points': fm['points'],
+                      'I_min': float(mu[eta][0].min()), 'I_max': float(mu[eta][0].max())}
     return table
+
+
+def format_table(table):
+    lines = [f"{'eta':>6} {'mu_s*':>16} {'b':>16} {'chi2/dof':>9} {'nu_max':>16} {'a':>14} {'pts':>4}"]
+    for eta, r in table.items():
+        lines.append(f"{eta:6g} {r['mu_s']:8.4f} ± {r['mu_s_err']:.4f} {r['b']:8.3f} ± {r['b_err']:.3f} "
+                     f"{r['mu_chi2_per_dof']:9.2f} {r['nu_max']:8.4f} ± {r['nu_max_err']:.4f} {r['a']:7.3f} ± {r['a_err']:.3f}"
+                     f" {r['points']:4d}")
+    return '\n'.join(lines)
+
+
+def write_outputs(table, runs, json_path=None, csv_path=None):
+    """The table as JSON (with the runs left out and the provenance warnings) and as CSV, each atomically."""
+    if json_path:
+        doc = {'law': {str(k): v for k, v in table.items()},
+               'not_steady': [r['dir'] for r in runs if not is_steady(r)],
+               'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) after transient_strain',
+               'warnings': provenance_check(runs), 'runs': len(runs)}
+        tmp = Path(str(json_path) + '.tmp')
+        tmp.write_text(json.dumps(doc, indent=2) + '\n')
+        tmp.replace(json_path)
+    if csv_path:
+        tmp = Path(str(csv_path) + '.tmp')
+        cols = ['mu_s', 'mu_s_err', 'b', 'b_err', 'mu_chi2_per_dof', 'mu_p_value', 'nu_max', 'nu_max_err', 'a', 'a_err',
+                'nu_chi2_per_dof', 'points', 'I_min', 'I_max']
+        with open(tmp, 'w', newline='') as f:
+            w = csv.writer(f)
+            w.writerow(['eta'] + cols)
+            for eta, r in table.items():
+                w.writerow([eta] + [r[c] for c in cols])
+        tmp.replace(csv_path)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('root', help='directory with finished plane-shear runs')
     ap.add_argument('--out', help='write the law table to this JSON file')
+    ap.add_argument('--csv', help='write the law table to this CSV file')
     args = ap.parse_args(argv)
-    summaries = load_summaries(args.root)
-    if not summaries:
+    runs = load_runs(args.root)
+    if not runs:
         sys.exit(f'no finished run (summary.json) under {args.root}')
-    table = law_table(summaries)
-    print(f"{'eta':>6} {'mu_s*':>16} {'b':>16} {'chi2/dof':>9} {'nu_max':>16} {'a':>14} {'pts':>4}")
-    for eta, r in table.items():
-        print(f"{eta:6g} {r['mu_s']:8.4f} ± {r['mu_s_err']:.4f} {r['b']:8.3f} ± {r['b_err']:.3f} {r['mu_chi2_per_dof']:9.2f}"
-              f" {r['nu_max']:8.4f} ± {r['nu_max_err']:.4f} {r['a']:7.3f} ± {r['a_err']:.3f} {r['points']:4d}")
-    if args.out:
-        Path(args.out).write_text(json.dumps({str(k): v for k, v in table.items()}, indent=2) + '\n')
+    for w in provenance_check(runs):
+        print('warning:', w)
+    for r in runs:
+        if not is_steady(r):
+            print(f"not steady, left out of the fits: {r['dir']} (<sigma_yy>/P = {r['mu_star']['syy']['mean']:.3f})")
+    table = law_table(runs)
+    print(format_table(table))
+    write_outputs(table, runs, args.out, args.csv)
 
 
 if __name__ == '__main__':

@@ -6,8 +6,10 @@
 #   bin/yade -n -x yade_scripts/incline.py protocol=ramp theta=30 Bo=100     (slope lowered until it stops)
 #
 # Outputs in runs/incline/<name>/ (or out=...): params.json, timeseries.csv, profiles.csv (time-averaged
-# over t >= transient), state.yade.gz, summary.json (written last).
+# over t >= transient; the ramp: profiles_ramp.csv, one block per window of slope), state.yade.gz,
+# summary.json (written last).
 import math
+import time
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +27,7 @@ from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json,
 from scene_params import read_params
 
 p = read_params(PARAMETERS, check)
+wall_start = time.time()
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'incline' / run_name(p)
 out.mkdir(parents=True, exist_ok=True)
 if (out / 'summary.json').exists():
@@ -77,15 +80,54 @@ layers = int(math.ceil(1.5 * p['H'])) + 5
 recorder = InclineRecorder(base_top, L, layers)
 
 # --- run: record every record_time; average profiles after the transient; the ramp lowers the slope
+# and averages the profiles over each span of ramp_window degrees (quasi-steady windows)
 theta = p['theta']
 record_steps = max(1, int(round(p['record_time'] / O.dt)))
 rest_records = 0
 stopping_angle = None
+window_from, ramp_windows, ramp_rows = p['theta'], [], []
+
+
+def profile_summary(prof, theta_deg):
+    """Bulk and surface figures of one set of time-averaged profiles."""
+    h = surface_height(prof['y'], prof['nu'])
+    mask = bulk_mask(prof['y'], h)
+    out = {'surface': h, 'tan_theta': math.tan(math.radians(theta_deg)),
+           'bulk_mu_star': float(np.sum(prof['tau'][mask]) / np.sum(prof['P'][mask])),
+           'bulk_pressure_over_hydrostatic': float(np.sum(prof['P'][mask]) / np.sum(prof['P_hydrostatic'][mask])),
+           'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
+           'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
+           'surface_velocity': float(np.max(prof['v'][prof['y'] < h]))}
+    try:
+        out['bagnold_exponent'] = bagnold_exponent(prof['y'], prof['v'], h, (prof['y'] > 3) & (prof['y'] < h))
+    except (RuntimeError, ValueError):
+        out['bagnold_exponent'] = None
+    return out
+
+
+def close_ramp_window(theta_to):
+    """Profiles averaged over the slopes window_from .. theta_to, appended to the ramp's outputs."""
+    global window_from
+    if recorder.snapshots:
+        mid = 0.5 * (window_from + theta_to)
+        prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, mid, p['Bo'], m, g, d)
+        ramp_rows.extend([window_from, theta_to, *row] for row in zip(*prof.values()))
+        ramp_windows.append({'theta_from': window_from, 'theta_to': theta_to, 'snapshots': recorder.snapshots,
+                             **profile_summary(prof, mid)})
+        ramp_columns[:] = ['theta_from', 'theta_to', *prof]
+    recorder.reset_sums()
+    window_from = theta_to
+
+
+ramp_columns = []
 while O.time < p['duration']:
     O.run(record_steps, True)
     if p['protocol'] == 'ramp' and O.time > p['transient']:
         theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
         newton.gravity = Vector3(*gravity(theta))
+        recorder.accumulate()
+        if window_from - theta >= p['ramp_window']:
+            close_ramp_window(theta)
     recorder.record(theta)
     if p['protocol'] == 'steady' and O.time >= p['transient']:
         recorder.accumulate()
@@ -106,23 +148,17 @@ series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
            'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4]),
            'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta']))}
-if recorder.snapshots:  # also at rest: the static profile must be exactly hydrostatic
+if p['protocol'] == 'ramp':
+    close_ramp_window(theta)
+    if ramp_rows:
+        atomic_write_csv(out / 'profiles_ramp.csv', ramp_columns, ramp_rows)
+    summary['ramp_windows'] = ramp_windows
+elif recorder.snapshots:  # also at rest: the static profile must be exactly hydrostatic
     prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, p['theta'], p['Bo'], m, g, d)
     atomic_write_csv(out / 'profiles.csv', list(prof), np.column_stack(list(prof.values())).tolist())
-    h = surface_height(prof['y'], prof['nu'])
-    mask = bulk_mask(prof['y'], h)
-    summary.update({
-        'snapshots': recorder.snapshots, 'surface': h,
-        'bulk_mu_star': float(np.sum(prof['tau'][mask]) / np.sum(prof['P'][mask])),
-        'bulk_pressure_over_hydrostatic': float(np.sum(prof['P'][mask]) / np.sum(prof['P_hydrostatic'][mask])),
-        'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
-        'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
-        'surface_velocity': float(np.max(prof['v'][prof['y'] < h])),
-    })
-    try:
-        summary['bagnold_exponent'] = bagnold_exponent(prof['y'], prof['v'], h, (prof['y'] > 3) & (prof['y'] < h))
-    except (RuntimeError, ValueError):
-        summary['bagnold_exponent'] = None
+    summary.update({'snapshots': recorder.snapshots, **profile_summary(prof, p['theta'])})
+summary['wall_time_s'] = time.time() - wall_start
 atomic_write_json(out / 'summary.json', summary)
 print(f"{out.name}: regime {summary['regime']}" + (f", bulk mu* = {summary.get('bulk_mu_star', float('nan')):.4f}"
-                                                    f" (tan theta = {summary['tan_theta']:.4f})" if 'bulk_mu_star' in summary else ''))
+                                                    f" (tan theta = {summary['tan_theta']:.4f})" if 'bulk_mu_star' in summary else '')
+      + (f", stopped at {stopping_angle:.2f} deg" if stopping_angle is not None else ''))

@@ -18,6 +18,7 @@ PARAMETERS = {
     'record_time': (0.5, lambda v: 0 < v <= 100, 'in (0, 100]'),
     'protocol': ('steady', lambda v: v in ('steady', 'ramp'), "'steady' or 'ramp'"),
     'ramp_rate': (0.02, lambda v: 0 < v <= 1, 'in (0, 1] degrees per unit time (ramp: the slope decreases)'),
+    'ramp_window': (1.0, lambda v: 0 < v <= 45, 'in (0, 45] degrees (ramp: profiles averaged over each such span of slope)'),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/incline/<name>)'),
 }
 

@@ -12,7 +12,11 @@ class InclineRecorder:
     def __init__(self, base_top, length, layers, layer=1.0):
         self.base_top, self.length, self.layers, self.layer = base_top, length, layers, layer
         self.rows = []
-        self.sums = {k: np.zeros(layers) for k in SUM_KEYS}
+        self.reset_sums()
+
+    def reset_sums(self):
+        """Start a new averaging window for the profiles."""
+        self.sums = {k: np.zeros(self.layers) for k in SUM_KEYS}
         self.snapshots = 0
 
     def layer_of(self, y):

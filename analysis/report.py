@@ -1,0 +1,110 @@
+"""A short Markdown report of a campaign: the fitted law with its uncertainties, how it was obtained,
+the incline results, the figures and the compute time.
+
+    python3 -m analysis.report --results RESULTS --shear SHEAR_DIR [--incline INCLINE_DIR] --out report.md
+"""
+import argparse
+import json
+import os
+from pathlib import Path
+
+from analysis.figures import load_incline
+from analysis.law import is_steady, law_table, load_runs, provenance_check
+
+FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
+           ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
+           ('fig2cf_mu_of_eta', 'μ*(η) at fixed I: plane-shear law against incline layers (paper, Fig. 2c–f)'),
+           ('fig3_incline', 'velocity and I profiles down the incline (paper, Fig. 3)'),
+           ('nu_z_of_I', 'solid fraction and coordination number against I')]
+
+
+def settings(runs, keys):
+    return ', '.join(f"{k} = {'/'.join(sorted({str(r['params'].get(k, '–')) for r in runs}))}" for k in keys)
+
+
+def shear_section(runs):
+    table = law_table(runs)
+    wall = sum(r.get('wall_time_s', 0) for r in runs)
+    lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I', '',
+             f'{len(runs)} runs: {settings(runs, ["n", "kappa", "dt_fraction", "gp", "gp_transient", "strain", "transient_strain", "seed"])}'
+             ' (dt_fraction of the binary contact time of the two smallest disks; strains in units of γ̇ t).',
+             'Averages after `transient_strain`; errors by block averaging (Flyvbjerg–Petersen); μ* = −⟨σxy⟩/⟨σyy⟩ '
+             'from the exact time averages; a run is steady when |⟨σyy⟩/P − 1| ≤ max(0.03, 3 err). Weighted '
+             'least-squares fits over the steady runs (scipy `curve_fit`, absolute errors).', '',
+             '| η | μs* | b | χ²/dof | ν_max | a | points | I range |', '|---|---|---|---|---|---|---|---|']
+    for eta, r in table.items():
+        lines.append(f"| {eta:g} | {r['mu_s']:.4f} ± {r['mu_s_err']:.4f} | {r['b']:.3f} ± {r['b_err']:.3f} | "
+                     f"{r['mu_chi2_per_dof']:.2f} | {r['nu_max']:.4f} ± {r['nu_max_err']:.4f} | {r['a']:.3f} ± {r['a_err']:.3f} | "
+                     f"{r['points']} | {r['I_min']:g}–{r['I_max']:g} |")
+    lines += ['', '| η | I | μ* | ν | z | ⟨σyy⟩/P | steady | wall (s) |', '|---|---|---|---|---|---|---|---|']
+    for r in sorted(runs, key=lambda r: (r['params']['eta'], r['params']['I'])):
+        st = r['steady']
+        syy = r['mu_star'].get('syy', {}).get('mean', float('nan'))
+        lines.append(f"| {r['params']['eta']:g} | {r['params']['I']:g} | {r['mu_star']['mean']:.4f} ± {r['mu_star']['err']:.4f} | "
+                     f"{st['nu']['mean']:.4f} ± {st['nu']['err']:.4f} | {st['z']['mean']:.2f} | {syy:.3f} | "
+                     f"{'yes' if is_steady(r) else 'no'} | {r.get('wall_time_s', 0):.0f} |")
+    warnings = provenance_check(runs)
+    if warnings:
+        lines += [''] + [f'- warning: {w}' for w in warnings]
+    return lines, wall
+
+
+def incline_section(incline):
+    wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
+    lines = ['## Incline', '', '| protocol | Bo_g | θ | regime | stopping angle | bulk μ* (tan θ) | bulk I | plug (d) | '
+             'surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|']
+    for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
+        p = s['params']
+        stop = f"{s['stopping_angle']:.2f}°" if s.get('stopping_angle') is not None else '–'
+        if 'bulk_mu_star' in s:
+            bulk = f"{s['bulk_mu_star']:.4f} ({s['tan_theta']:.4f}) | {s['bulk_I_mean']:.3f} | {s['plug_thickness']:.1f} | {s['surface_velocity']:.2f}"
+        else:
+            bulk = '– | – | – | –'
+        lines.append(f"| {p['protocol']} | {p['Bo']:g} | {p['theta']:g}° | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
+    ramps = [(s, s['ramp_windows']) for s, _ in incline if s.get('ramp_windows')]
+    if ramps:
+        lines += ['', 'Ramp windows (profiles averaged over each span of slope):', '',
+                  '| Bo_g | θ window | bulk μ* (tan θ) | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|']
+        for s, windows in ramps:
+            for w in windows:
+                lines.append(f"| {s['params']['Bo']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
+                             f"({w['tan_theta']:.4f}) | {w['bulk_I_mean']:.3f} | {w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
+    if incline:
+        p = incline[0][0]['params']
+        lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base = {p['kappa']:g}, dt = t_c × {p['dt_fraction']:g}. "
+                  'Plug: the surface layer sheared at less than 10 % of the largest shear rate.']
+    return lines, wall
+
+
+def report(results, shear_dir, incline_dir, out):
+    runs = load_runs(shear_dir)
+    incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
+    shear_lines, shear_wall = shear_section(runs) if runs else ([], 0)
+    incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)
+    fig_dir = Path(results) / 'figures'
+    lines = [f'# Campaign report: {results}', '',
+             f'Compute: {shear_wall / 3600:.2f} h for {len(runs)} plane-shear runs, {incline_wall / 3600:.2f} h for '
+             f'{len(incline)} incline runs (wall time of each run, one core each; sum {(shear_wall + incline_wall) / 3600:.2f} h).', '']
+    lines += shear_lines + [''] + incline_lines + ['', '## Figures', '']
+    for name, caption in FIGURES:
+        if (fig_dir / f'{name}.png').exists():
+            rel = os.path.relpath(fig_dir / f'{name}.png', Path(out).parent)
+            lines += [f'![{caption}]({rel})', '', f'*{caption}* ([PDF]({rel[:-4]}.pdf))', '']
+    tmp = Path(str(out) + '.tmp')
+    tmp.write_text('\n'.join(lines) + '\n')
+    tmp.replace(out)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--results', required=True)
+    ap.add_argument('--shear', required=True)
+    ap.add_argument('--incline')
+    ap.add_argument('--out', required=True)
+    args = ap.parse_args(argv)
+    print(report(args.results, args.shear, args.incline, args.out))
+
+
+if __name__ == '__main__':
+    main()
