@@ -79,9 +79,10 @@ opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
 SHEAR_DIR := $(RESULTS)/shear_n$(N)_strain$(STRAIN)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
 SHEAR_RUNS := $(foreach e,$(ETA),$(foreach i,$(I),$(SHEAR_DIR)/I$(i)_eta$(e)/summary.json))
 
-# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta
-INCLINE ?= 0:22 50:30 100:34 200:38
-RAMP ?= 0:24 50:32 100:36 200:40
+# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes that
+# flow steadily or nearly so at H = 30: Bo 50 at 30 deg, Bo 100 at 34 deg accelerate, Bo 200 at 38 is steady)
+INCLINE ?= 0:22 50:28 100:32 200:38
+RAMP ?= 0:22 50:28 100:32 200:38
 H ?= 30
 LENGTH ?= 40
 KAPPA_INCLINE ?= 1e3

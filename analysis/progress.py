@@ -2,28 +2,37 @@
 
     python3 -m analysis.progress RESULTS SUMMARY...   (called by make after each run)
 """
+import json
+import os
+import re
 import sys
 import time
 from pathlib import Path
 
 
-def progress_line(results, summaries, now=None):
+def parallel_jobs(makeflags):
+    """The -j of the calling make (1 when absent or unlimited)."""
+    m = re.search(r'(?:^|\s)-j\s*(\d+)|--jobs=(\d+)', makeflags or '')
+    return int(m.group(1) or m.group(2)) if m else 1
+
+
+def progress_line(results, summaries, now=None, jobs=1):
     """The line for a campaign whose runs finish as the listed summary.json files appear. The estimate
-    assumes the remaining runs cost what the ones finished since the campaign started cost on average."""
+    assumes each remaining run costs the mean wall time of the finished ones, `jobs` at a time."""
     now = time.time() if now is None else now
     started_file = Path(results) / '.started'
     started = float(started_file.read_text()) if started_file.exists() else now
     done = [Path(s) for s in summaries if Path(s).exists()]
-    this_campaign = [s for s in done if s.stat().st_mtime >= started]
-    elapsed = now - started
+    walls = [json.loads(s.read_text()).get('wall_time_s') for s in done]
+    walls = [w for w in walls if w]
     left = len(summaries) - len(done)
-    line = f'campaign {results}: {len(done)}/{len(summaries)} runs done, elapsed {elapsed / 60:.1f} min'
-    if this_campaign and left:
-        line += f', remaining ~{elapsed / len(this_campaign) * left / 60:.0f} min (estimate)'
+    line = f'campaign {results}: {len(done)}/{len(summaries)} runs done, elapsed {(now - started) / 60:.1f} min'
+    if walls and left:
+        line += f', remaining ~{sum(walls) / len(walls) * left / jobs / 60:.1f} min (estimate, {jobs} at a time)'
     return line
 
 
 if __name__ == '__main__':
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    print(progress_line(sys.argv[1], sys.argv[2:]), flush=True)
+    print(progress_line(sys.argv[1], sys.argv[2:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
