@@ -31,6 +31,17 @@ def profiles(sums, snapshots, length, layer, theta_deg, bond, grain_mass=1.0, g=
             'shear_rate': rate, 'I': I, 'eta': eta, 'P_hydrostatic': hydro}
 
 
+def bulk_friction(snapshot_stress, mask):
+    """mu* = sum tau / sum P over the masked layers with its error: block averaging of the per-snapshot
+    bulk sums, propagated by the delta method (their correlation ignored, an overestimate)."""
+    from analysis.steady import mean_and_error
+    syy = np.array([np.sum(np.asarray(p)[mask]) for p, _ in snapshot_stress])
+    tau = np.array([-np.sum(np.asarray(t)[mask]) for _, t in snapshot_stress])
+    (mt, et), (mp, ep) = mean_and_error(tau), mean_and_error(syy)
+    mu = mt / mp
+    return float(mu), float(abs(mu) * np.hypot(et / mt, ep / mp))
+
+
 def surface_height(y, nu, fraction=0.5):
     """Height where the solid fraction falls below `fraction` of its bulk (median of the filled layers)."""
     filled = nu[nu > 0.05]

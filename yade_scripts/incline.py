@@ -17,7 +17,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat
 
-from analysis.incline_profiles import bagnold_exponent, bulk_mask, plug_thickness, profiles, regime, surface_height
+from analysis.incline_profiles import bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from incline_params import PARAMETERS, check, run_name
@@ -98,6 +98,8 @@ def profile_summary(prof, theta_deg):
            'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
            'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
            'surface_velocity': float(np.max(prof['v'][prof['y'] < h]))}
+    if recorder.snapshot_stress:
+        _, out['bulk_mu_star_err'] = bulk_friction(recorder.snapshot_stress, mask)
     try:
         out['bagnold_exponent'] = bagnold_exponent(prof['y'], prof['v'], h, (prof['y'] > 3) & (prof['y'] < h))
     except (RuntimeError, ValueError):

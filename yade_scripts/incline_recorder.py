@@ -18,6 +18,7 @@ class InclineRecorder:
         """Start a new averaging window for the profiles."""
         self.sums = {k: np.zeros(self.layers) for k in SUM_KEYS}
         self.snapshots = 0
+        self.snapshot_stress = []  # per snapshot: (syy, sxy) per layer, unnormalised, for error bars
 
     def layer_of(self, y):
         j = int(math.floor((y - self.base_top) / self.layer))
@@ -51,6 +52,7 @@ class InclineRecorder:
     def accumulate(self):
         """Add one snapshot to the layer sums (called in the steady window)."""
         s, n = self.sums, self.layers
+        before_syy, before_sxy = s['syy'].copy(), s['sxy'].copy()
         mass, mom = np.zeros(n), np.zeros(n)
         kin = []
         for b in O.bodies:
@@ -86,4 +88,5 @@ class InclineRecorder:
                 s['sxy'][j] += w * f[0] * l[1]
         s['mass'] += mass
         s['momentum_x'] += mom
+        self.snapshot_stress.append((s['syy'] - before_syy, s['sxy'] - before_sxy))
         self.snapshots += 1
