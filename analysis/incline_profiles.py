@@ -1,21 +1,25 @@
 """Depth profiles of a flow down an incline, from layer sums accumulated over the steady window.
 
 Layers of thickness `layer` above the top of the rough base; y is the height of a layer's middle.
-Stress per layer (compression positive): contacts whose branch midpoint lies in the layer,
-sum f_2 (x) l_12, plus the kinetic part sum m v' (x) v' (v' relative to the layer's mean velocity),
-per unit area L * layer.
+Stress per layer (compression positive), time-averaged exactly (integrated every step by the C++
+LayerStressIntegrator): each contact's f_2 (x) l_12 shared among the layers its branch crosses, plus
+the kinetic part sum m v' (x) v' (v' relative to the layer's mean velocity), per unit area L * layer.
 """
 import numpy as np
 
 
-def profiles(sums, snapshots, length, layer, theta_deg, bond, grain_mass=1.0, g=1.0, d=1.0):
+def profiles(sums, snapshots, stress, length, layer, theta_deg, bond, grain_mass=1.0, g=1.0, d=1.0,
+             momentum_rate=None):
     """Time-averaged profiles: y, nu, v, sigma (xx, yy, xy), P, tau, mu*, shear rate, I, eta, the
-    hydrostatic pressure from the weight above, as a dict of arrays."""
+    hydrostatic pressure from the weight above, and the stresses the momentum balance of the grains
+    above each plane requires (P_balance, tau_balance), as a dict of arrays. sums: snapshot sums of disk
+    area, mass, momentum; stress: time-averaged sxx, syy, sxy per layer; momentum_rate: d/dt of the
+    (x, y) momentum above each layer's planes per unit length over the window (zero if None)."""
     area = length * layer * snapshots
     nu = sums['disk_area'] / area
     with np.errstate(invalid='ignore', divide='ignore'):
         v = sums['momentum_x'] / sums['mass']
-        sxx, syy, sxy = (sums[k] / area for k in ('sxx', 'syy', 'sxy'))
+        sxx, syy, sxy = (np.asarray(stress[k]) for k in ('sxx', 'syy', 'sxy'))
         P, tau = syy, -sxy  # flow along +x: tau > 0
         mu = tau / P
         rate = np.gradient(v, layer)
@@ -27,16 +31,21 @@ def profiles(sums, snapshots, length, layer, theta_deg, bond, grain_mass=1.0, g=
     mass_per_layer = sums['mass'] / snapshots
     above = np.cumsum(mass_per_layer[::-1])[::-1] - mass_per_layer + sums['mass_above_in_layer'] / snapshots
     hydro = above * g * np.cos(np.radians(theta_deg)) / length
+    # the grains above a plane: d(p_x)/dt = W sin(theta) - tau L, d(p_y)/dt = P L - W cos(theta)
+    rate_x, rate_y = (np.zeros(len(nu)), np.zeros(len(nu))) if momentum_rate is None else momentum_rate
+    tau_balance = above * g * np.sin(np.radians(theta_deg)) / length - rate_x
     return {'y': y, 'nu': nu, 'v': v, 'sxx': sxx, 'syy': syy, 'sxy': sxy, 'P': P, 'tau': tau, 'mu_star': mu,
-            'shear_rate': rate, 'I': I, 'eta': eta, 'P_hydrostatic': hydro}
+            'shear_rate': rate, 'I': I, 'eta': eta, 'P_hydrostatic': hydro, 'P_balance': hydro + rate_y,
+            'tau_balance': tau_balance}
 
 
-def bulk_friction(snapshot_stress, mask):
-    """mu* = sum tau / sum P over the masked layers with its error: block averaging of the per-snapshot
-    bulk sums, propagated by the delta method (their correlation ignored, an overestimate)."""
+def bulk_friction(interval_stress, mask):
+    """mu* = sum tau / sum P over the masked layers with its error: block averaging of the bulk sums
+    averaged over each interval between snapshots, propagated by the delta method (their correlation
+    ignored, an overestimate). interval_stress: [(syy, sxy) per layer]."""
     from analysis.steady import mean_and_error
-    syy = np.array([np.sum(np.asarray(p)[mask]) for p, _ in snapshot_stress])
-    tau = np.array([-np.sum(np.asarray(t)[mask]) for _, t in snapshot_stress])
+    syy = np.array([np.sum(np.asarray(p)[mask]) for p, _ in interval_stress])
+    tau = np.array([-np.sum(np.asarray(t)[mask]) for _, t in interval_stress])
     (mt, et), (mp, ep) = mean_and_error(tau), mean_and_error(syy)
     mu = mt / mp
     return float(mu), float(abs(mu) * np.hypot(et / mt, ep / mp))

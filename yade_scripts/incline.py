@@ -21,7 +21,7 @@ from analysis.incline_profiles import bagnold_exponent, bulk_friction, bulk_mask
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from incline_params import PARAMETERS, check, run_name
-from incline_recorder import COLUMNS, InclineRecorder
+from incline_recorder import COLUMNS, InclineRecorder, layer_stress_engine
 from packing import polydisperse_radii, random_loose_packing
 from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance
 from scene_params import read_params
@@ -73,11 +73,11 @@ def gravity(theta_deg):
     return (g * math.sin(t), -g * math.cos(t), 0)
 
 
-O.engines = cohesive_engines(gravity=gravity(p['theta']))
+layers = int(math.ceil(1.5 * p['H'])) + 5
+O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)])
 newton = O.engines[-1]
 O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
-layers = int(math.ceil(1.5 * p['H'])) + 5
-recorder = InclineRecorder(base_top, L, layers)
+recorder = InclineRecorder(O.engines[-2], L)
 
 # --- run: record every record_time; average profiles after the transient; the ramp lowers the slope
 # and averages the profiles over each span of ramp_window degrees (quasi-steady windows)
@@ -95,11 +95,18 @@ def profile_summary(prof, theta_deg):
     out = {'surface': h, 'tan_theta': math.tan(math.radians(theta_deg)),
            'bulk_mu_star': float(np.sum(prof['tau'][mask]) / np.sum(prof['P'][mask])),
            'bulk_pressure_over_hydrostatic': float(np.sum(prof['P'][mask]) / np.sum(prof['P_hydrostatic'][mask])),
+           # the stresses against what the momentum balance of the grains above requires: 1 for an exact measure
+           'bulk_momentum_balance': {'normal': float(np.sum(prof['P'][mask]) / np.sum(prof['P_balance'][mask])),
+                                     'shear': float(np.sum(prof['tau'][mask]) / np.sum(prof['tau_balance'][mask]))},
+           # share of the driving weight that went into accelerating the flow (> 0) over the window
+           'bulk_unsteadiness': float(np.sum(prof['P_hydrostatic'][mask] * math.tan(math.radians(theta_deg)) - prof['tau_balance'][mask])
+                                      / np.sum(prof['P_hydrostatic'][mask] * math.tan(math.radians(theta_deg)))),
            'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
            'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
            'surface_velocity': float(np.max(prof['v'][prof['y'] < h]))}
-    if recorder.snapshot_stress:
-        _, out['bulk_mu_star_err'] = bulk_friction(recorder.snapshot_stress, mask)
+    intervals = recorder.interval_stress()
+    if len(intervals) >= 16:
+        _, out['bulk_mu_star_err'] = bulk_friction(intervals, mask)
     try:
         out['bagnold_exponent'] = bagnold_exponent(prof['y'], prof['v'], h, (prof['y'] > 3) & (prof['y'] < h))
     except (RuntimeError, ValueError):
@@ -112,7 +119,8 @@ def close_ramp_window(theta_to):
     global window_from
     if recorder.snapshots:
         mid = 0.5 * (window_from + theta_to)
-        prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, mid, p['Bo'], m, g, d)
+        prof = profiles(recorder.sums, recorder.snapshots, recorder.stress(), L, recorder.layer, mid, p['Bo'], m, g, d,
+                        recorder.momentum_rate_above())
         ramp_rows.extend([window_from, theta_to, *row] for row in zip(*prof.values()))
         ramp_windows.append({'theta_from': window_from, 'theta_to': theta_to, 'snapshots': recorder.snapshots,
                              **profile_summary(prof, mid)})
@@ -156,7 +164,8 @@ if p['protocol'] == 'ramp':
         atomic_write_csv(out / 'profiles_ramp.csv', ramp_columns, ramp_rows)
     summary['ramp_windows'] = ramp_windows
 elif recorder.snapshots:  # also at rest: the static profile must be exactly hydrostatic
-    prof = profiles(recorder.sums, recorder.snapshots, L, recorder.layer, p['theta'], p['Bo'], m, g, d)
+    prof = profiles(recorder.sums, recorder.snapshots, recorder.stress(), L, recorder.layer, p['theta'], p['Bo'], m, g, d,
+                    recorder.momentum_rate_above())
     atomic_write_csv(out / 'profiles.csv', list(prof), np.column_stack(list(prof.values())).tolist())
     summary.update({'snapshots': recorder.snapshots, **profile_summary(prof, p['theta'])})
 summary['wall_time_s'] = time.time() - wall_start

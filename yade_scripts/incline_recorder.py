@@ -1,41 +1,82 @@
-"""What the incline records: a time series of the flow, and layer sums for the depth profiles."""
+"""What the incline records: a time series of the flow, and layer sums for the depth profiles.
+
+The stress of each layer comes from the C++ LayerStressIntegrator (integrated every step, so its time
+averages are exact); solid fraction, mass and momentum are sampled at each snapshot."""
 import math
 
 import numpy as np
 from yade import O
+from yade.wrapper import LayerStressIntegrator
 
 COLUMNS = ['time', 'iter', 'theta', 'mean_velocity', 'kinetic_per_grain', 'max_overlap', 'top']
-SUM_KEYS = ['disk_area', 'mass', 'mass_above_in_layer', 'momentum_x', 'sxx', 'syy', 'sxy']
+SUM_KEYS = ['disk_area', 'mass', 'mass_above_in_layer', 'momentum_x']
+STRESS_KEYS = ['sxx', 'syy', 'sxy']
+
+
+def layer_stress_engine(base_top, layers, layer=1.0):
+    return LayerStressIntegrator(origin=base_top, thickness=layer, layers=layers, label='layerStress')
 
 
 class InclineRecorder:
-    def __init__(self, base_top, length, layers, layer=1.0):
-        self.base_top, self.length, self.layers, self.layer = base_top, length, layers, layer
+    def __init__(self, integrator, length):
+        self.integrator, self.length = integrator, length
+        self.base_top, self.layers, self.layer = integrator.origin, integrator.layers, integrator.thickness
         self.rows = []
         self.reset_sums()
+
+    def integrals(self):
+        """(time integrated, {component: integral per layer}) now."""
+        e = self.integrator
+        if len(e.syyIntegral) != self.layers:  # before the first step
+            return e.timeIntegral, {k: np.zeros(self.layers) for k in STRESS_KEYS}
+        return e.timeIntegral, {k: np.array(getattr(e, k + 'Integral')) for k in STRESS_KEYS}
+
+    def momentum_above(self):
+        """x and y momentum of the grains above a plane, averaged over the planes in each layer (the same
+        weighting as the weight above): for the momentum balance of the layers over a window."""
+        n = self.layers
+        per_layer, share = np.zeros((2, n)), np.zeros((2, n))
+        for b in O.bodies:
+            if not b.dynamic:
+                continue
+            j = self.layer_of(b.state.pos[1])
+            if j is None:
+                continue
+            p = np.array([b.state.mass * b.state.vel[0], b.state.mass * b.state.vel[1]])
+            per_layer[:, j] += p
+            share[:, j] += p * ((b.state.pos[1] - self.base_top) / self.layer - j)
+        return np.cumsum(per_layer[:, ::-1], axis=1)[:, ::-1] - per_layer + share
 
     def reset_sums(self):
         """Start a new averaging window for the profiles."""
         self.sums = {k: np.zeros(self.layers) for k in SUM_KEYS}
         self.snapshots = 0
-        self.snapshot_stress = []  # per snapshot: (syy, sxy) per layer, unnormalised, for error bars
+        self.stress_marks = [self.integrals()]  # the integrals at the window's start and at each snapshot
+        self.momentum_marks = [(O.time, self.momentum_above())]  # at the window's start and its last snapshot
+
+    def stress(self):
+        """Time-averaged stress per layer over the window so far (compression positive)."""
+        (t0, s0), (t1, s1) = self.stress_marks[0], self.stress_marks[-1]
+        area = (t1 - t0) * self.length * self.layer
+        return {k: (s1[k] - s0[k]) / area for k in STRESS_KEYS} if t1 > t0 else None
+
+    def momentum_rate_above(self):
+        """d/dt of the momentum above each layer's planes over the window, per unit length (x, y)."""
+        (t0, p0), (t1, p1) = self.momentum_marks[0], self.momentum_marks[-1]
+        return (p1 - p0) / ((t1 - t0) * self.length) if t1 > t0 else np.zeros_like(p0)
+
+    def interval_stress(self):
+        """[(syy, sxy) per layer] averaged over each interval between snapshots, for error bars."""
+        out = []
+        for (t0, s0), (t1, s1) in zip(self.stress_marks[:-1], self.stress_marks[1:]):
+            if t1 > t0:
+                area = (t1 - t0) * self.length * self.layer
+                out.append(((s1['syy'] - s0['syy']) / area, (s1['sxy'] - s0['sxy']) / area))
+        return out
 
     def layer_of(self, y):
         j = int(math.floor((y - self.base_top) / self.layer))
         return j if 0 <= j < self.layers else None
-
-    def branch_shares(self, ya, yb):
-        """(layer, fraction of the branch from height ya to yb inside it) for the layers it crosses."""
-        lo, hi = sorted(((ya - self.base_top) / self.layer, (yb - self.base_top) / self.layer))
-        if hi - lo < 1e-12:
-            j = int(math.floor(lo))
-            return [(j, 1.0)] if 0 <= j < self.layers else []
-        out = []
-        for j in range(max(0, int(math.floor(lo))), min(self.layers, int(math.floor(hi)) + 1)):
-            inside = min(hi, j + 1) - max(lo, j)
-            if inside > 0:
-                out.append((j, inside / (hi - lo)))
-        return out
 
     def record(self, theta):
         flowing = [b for b in O.bodies if b.dynamic]
@@ -50,11 +91,8 @@ class InclineRecorder:
                                'velocities; raise kappa or lower dt_fraction')
 
     def accumulate(self):
-        """Add one snapshot to the layer sums (called in the steady window)."""
-        s, n = self.sums, self.layers
-        before_syy, before_sxy = s['syy'].copy(), s['sxy'].copy()
-        mass, mom = np.zeros(n), np.zeros(n)
-        kin = []
+        """Add one snapshot to the layer sums (called in the averaging window)."""
+        s = self.sums
         for b in O.bodies:
             if not b.dynamic:
                 continue
@@ -64,29 +102,8 @@ class InclineRecorder:
             s['disk_area'][j] += math.pi * b.shape.radius ** 2
             # for the layer average of the weight above a plane: the share of the layer lying below this centre
             s['mass_above_in_layer'][j] += b.state.mass * ((b.state.pos[1] - self.base_top) / self.layer - j)
-            mass[j] += b.state.mass
-            mom[j] += b.state.mass * b.state.vel[0]
-            kin.append((j, b.state.mass, b.state.vel[0], b.state.vel[1]))
-        v_layer = np.divide(mom, mass, out=np.zeros(n), where=mass > 0)
-        for j, mb, vx, vy in kin:  # kinetic stress, relative to the layer's mean velocity
-            dvx = vx - v_layer[j]
-            s['sxx'][j] += mb * dvx * dvx
-            s['syy'][j] += mb * vy * vy
-            s['sxy'][j] += mb * dvx * vy
-        # contact stress: each contact's f (x) l shared among the layers its branch crosses, in proportion
-        # to the length of branch inside each (Irving-Kirkwood with a uniform weight along the branch)
-        hs = O.cell.hSize
-        for i in O.interactions:
-            if not i.isReal:
-                continue
-            p1 = O.bodies[i.id1].state.pos
-            l = O.bodies[i.id2].state.pos + hs * i.cellDist - p1
-            f = i.phys.normalForce + i.phys.shearForce  # on body 2
-            for j, w in self.branch_shares(p1[1], p1[1] + l[1]):
-                s['sxx'][j] += w * f[0] * l[0]
-                s['syy'][j] += w * f[1] * l[1]
-                s['sxy'][j] += w * f[0] * l[1]
-        s['mass'] += mass
-        s['momentum_x'] += mom
-        self.snapshot_stress.append((s['syy'] - before_syy, s['sxy'] - before_sxy))
+            s['mass'][j] += b.state.mass
+            s['momentum_x'][j] += b.state.mass * b.state.vel[0]
+        self.stress_marks.append(self.integrals())
+        self.momentum_marks[1:] = [(O.time, self.momentum_above())]
         self.snapshots += 1
