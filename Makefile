@@ -40,9 +40,9 @@ plugin:
 	$(MAKE) --no-print-directory -C cohesive_law YADE_BUILD=$$build YADE_LIBDIR=$$libdir OUT=$(CURDIR)/$(BUILD)/plugin \
 	  && { [ "$$(cat $(PREFIX)/.install 2>/dev/null)" = "$$install" ] || bash setup/make_prefix.sh $$install $(PLUGIN) $(PREFIX); }
 
-$(BUILD)/kernel_tests: tests/kernel/test_kernel.cpp cohesive_law/cohesive_tensile_kernel.h
+$(BUILD)/kernel_tests: $(wildcard tests/kernel/*.cpp) $(wildcard cohesive_law/*_kernel.h)
 	mkdir -p $(BUILD)
-	g++ -std=c++17 -O2 -Wall -Wextra -Werror -Icohesive_law $< -lgtest -lgtest_main -pthread -o $@
+	g++ -std=c++17 -O2 -Wall -Wextra -Werror -Icohesive_law $(wildcard tests/kernel/*.cpp) -lgtest -lgtest_main -pthread -o $@
 
 test-kernel: $(BUILD)/kernel_tests
 	$(BUILD)/kernel_tests

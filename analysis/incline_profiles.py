@@ -40,15 +40,15 @@ def profiles(sums, snapshots, stress, length, layer, theta_deg, bond, grain_mass
 
 
 def bulk_friction(interval_stress, mask):
-    """mu* = sum tau / sum P over the masked layers with its error: block averaging of the bulk sums
-    averaged over each interval between snapshots, propagated by the delta method (their correlation
-    ignored, an overestimate). interval_stress: [(syy, sxy) per layer]."""
+    """mu* = sum tau / sum P over the masked layers with its error, from the bulk sums averaged over each
+    interval between snapshots: block averaging (Flyvbjerg-Petersen) of tau_i - mu* P_i, the ratio's
+    linearisation, which keeps the strong correlation of tau and P. interval_stress: [(syy, sxy) per layer]."""
     from analysis.steady import mean_and_error
-    syy = np.array([np.sum(np.asarray(p)[mask]) for p, _ in interval_stress])
+    P = np.array([np.sum(np.asarray(p)[mask]) for p, _ in interval_stress])
     tau = np.array([-np.sum(np.asarray(t)[mask]) for _, t in interval_stress])
-    (mt, et), (mp, ep) = mean_and_error(tau), mean_and_error(syy)
-    mu = mt / mp
-    return float(mu), float(abs(mu) * np.hypot(et / mt, ep / mp))
+    mu = np.mean(tau) / np.mean(P)
+    _, err = mean_and_error(tau - mu * P)
+    return float(mu), float(err / np.mean(P))
 
 
 def surface_height(y, nu, fraction=0.5):
@@ -65,15 +65,23 @@ def bulk_mask(y, surface, base_margin=3.0, surface_margin=3.0):
     return (y > base_margin) & (y < surface - surface_margin)
 
 
-def plug_thickness(y, rate, surface, fraction=0.1):
-    """Thickness of the surface layer sheared at less than `fraction` of the largest shear rate: from
-    the surface down to the first layer sheared faster (criterion stated in README)."""
-    inside = y < surface
-    top_rate = np.nanmax(rate[inside]) if np.any(inside) else np.nan
-    for j in np.nonzero(inside)[0][::-1]:
+def plug_thickness(y, rate, nu, surface, fraction=0.1, skin=0.9):
+    """Thickness of the top of the dense layer sheared at less than `fraction` of the largest shear rate.
+    The dense layer ends below the dilute skin at the free surface (layers under `skin` times the bulk solid
+    fraction), whose shear rate is meaningless; from its top down to the first layer sheared faster."""
+    inside = np.nonzero(y < surface)[0]
+    if len(inside) == 0:
+        return 0.0
+    half = (y[1] - y[0]) / 2
+    bulk_nu = np.median(nu[inside])
+    top = inside[-1]
+    while top > 0 and nu[top] < skin * bulk_nu:
+        top -= 1
+    top_rate = np.nanmax(rate[:top + 1])
+    for j in range(top, -1, -1):
         if rate[j] >= fraction * top_rate:
-            return float(max(0.0, surface - (y[j] + 0.5 * (y[1] - y[0]))))
-    return float(surface)
+            return float((y[top] + half) - (y[j] + half))
+    return float(y[top] + half)
 
 
 def bagnold_exponent(y, v, surface, mask):
@@ -86,14 +94,17 @@ def bagnold_exponent(y, v, surface, mask):
     return float(alpha)
 
 
-def regime(time, mean_velocity, kinetic_per_grain, rest=1e-6):
-    """'stopped' when the grains are at rest at the end (kinetic energy per grain below `rest` m g d),
-    'accelerating' when the mean velocity of the last quarter exceeds that of the quarter before by
-    more than 5 %, else 'steady'."""
+def regime(time, mean_velocity, kinetic_per_grain, g_sin_theta, rest=1e-6, threshold=0.02):
+    """'stopped' when the grains are at rest at the end (kinetic energy per grain below `rest` m g d);
+    else from the mean acceleration a of the flow over the second half of the run (slope of a line fitted
+    to the mean velocity): 'accelerating' if a > threshold g sin(theta), 'decelerating' if a < -threshold
+    g sin(theta), else 'steady'. (A steady flow's weight is all taken by friction: a = 0.)"""
     time, u, k = (np.asarray(a, dtype=float) for a in (time, mean_velocity, kinetic_per_grain))
     tail = max(1, len(k) // 10)
     if np.all(k[-tail:] < rest):
         return 'stopped'
-    q = max(1, len(u) // 4)
-    last, before = np.mean(u[-q:]), np.mean(u[-2 * q:-q])
-    return 'accelerating' if last > 1.05 * before and last > 1e-3 else 'steady'
+    late = time >= time[0] + 0.5 * (time[-1] - time[0])
+    if np.count_nonzero(late) < 3 or g_sin_theta <= 0:
+        return 'steady'
+    a = np.polyfit(time[late], u[late], 1)[0]
+    return 'accelerating' if a > threshold * g_sin_theta else 'decelerating' if a < -threshold * g_sin_theta else 'steady'

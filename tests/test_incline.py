@@ -31,12 +31,22 @@ def test_steady_flow_is_reported_steady(steady_flow):
     assert steady_flow[0]['regime'] == 'steady'
 
 
-def test_stress_profile_is_hydrostatic_and_bulk_friction_is_tan_theta(steady_flow):
-    summary, prof = steady_flow
-    assert summary['bulk_pressure_over_hydrostatic'] == pytest.approx(1.0, abs=0.02)
-    # measured on this small layer (two seeds): +2.0 %, with layer-to-layer scatter of +-4 %; the issue asks
-    # for 2 %, which needs a thicker layer or longer averaging (open, see the incline issue)
-    assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=0.03)
+def test_layer_stresses_balance_the_momentum_of_the_grains_above(steady_flow):
+    summary, _ = steady_flow
+    # exact time averages of the layer stress against weight and momentum change above each plane;
+    # measured: normal 0.996, shear 0.997 (the weight above is sampled every 0.5 time units)
+    assert summary['bulk_momentum_balance']['normal'] == pytest.approx(1.0, abs=0.01)
+    assert summary['bulk_momentum_balance']['shear'] == pytest.approx(1.0, abs=0.01)
+
+
+def test_steady_flow_stress_is_hydrostatic_and_bulk_friction_is_tan_theta(steady_flow):
+    summary, _ = steady_flow
+    assert abs(summary['bulk_unsteadiness']) < 0.01  # the flow neither gains nor loses momentum: steady
+    assert summary['bulk_pressure_over_hydrostatic'] == pytest.approx(1.0, abs=0.015)
+    # measured: +0.02 %; the statistical error of mu* (block averaging) is printed
+    print(f"bulk mu* / tan(theta) - 1 = {summary['bulk_mu_star'] / summary['tan_theta'] - 1:+.4f} "
+          f"(error {summary['bulk_mu_star_err'] / summary['tan_theta']:.4f})")
+    assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=0.02)
 
 
 def test_cohesionless_inertial_number_is_uniform_in_bulk_bagnold(steady_flow):
@@ -72,3 +82,17 @@ def test_ramp_lowers_slope_until_flow_stops_and_reports_stopping_angle(tmp_path)
     assert np.allclose(series['theta'][ramp], 21 - 0.05 * (series['time'][ramp] - 100), atol=0.05 * 0.6)
     print(f"stopping angle on the 0.05 deg/time ramp, H = 10: {summary['stopping_angle']:.2f} deg")
     assert 5 < summary['stopping_angle'] < 21
+
+
+def test_cohesion_makes_a_surface_plug_and_breaks_bagnold_scaling(tmp_path, steady_flow):
+    # H = 15, Bo_g = 50 at 34 degrees: eta grows from ~4 at the base to >20 near the surface
+    summary, prof = run_incline(tmp_path / 'plug', H=15, Bo=50, theta=34, duration=300, transient=150)
+    assert summary['regime'] == 'steady'
+    print(f"plug thickness: {summary['plug_thickness']:.1f} d at Bo_g = 50 (Bo_g = 0: {steady_flow[0]['plug_thickness']:.1f} d)")
+    assert steady_flow[0]['plug_thickness'] == 0.0
+    assert summary['plug_thickness'] >= 2.0
+    # I is no longer uniform: it falls toward the surface (paper, Fig. 3), unlike the cohesionless flow
+    mask = (prof['y'] > 3) & (prof['y'] < summary['surface'] - 3)
+    I = prof['I'][mask]
+    assert I[-1] < 0.5 * I[0]
+    assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=0.02)

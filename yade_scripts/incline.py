@@ -102,7 +102,7 @@ def profile_summary(prof, theta_deg):
            'bulk_unsteadiness': float(np.sum(prof['P_hydrostatic'][mask] * math.tan(math.radians(theta_deg)) - prof['tau_balance'][mask])
                                       / np.sum(prof['P_hydrostatic'][mask] * math.tan(math.radians(theta_deg)))),
            'bulk_I_mean': float(np.mean(prof['I'][mask])), 'bulk_I_std': float(np.std(prof['I'][mask])),
-           'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], h),
+           'plug_thickness': plug_thickness(prof['y'], prof['shear_rate'], prof['nu'], h),
            'surface_velocity': float(np.max(prof['v'][prof['y'] < h]))}
     intervals = recorder.interval_stress()
     if len(intervals) >= 16:
@@ -130,9 +130,13 @@ def close_ramp_window(theta_to):
 
 
 ramp_columns = []
+averaging = False
 while O.time < p['duration']:
     O.run(record_steps, True)
     if p['protocol'] == 'ramp' and O.time > p['transient']:
+        if not averaging:
+            recorder.reset_sums()
+            averaging = True
         theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
         newton.gravity = Vector3(*gravity(theta))
         recorder.accumulate()
@@ -140,8 +144,12 @@ while O.time < p['duration']:
             close_ramp_window(theta)
     recorder.record(theta)
     if p['protocol'] == 'steady' and O.time >= p['transient']:
+        if not averaging:  # the window starts here: stress integrals and momenta are taken from now
+            recorder.reset_sums()
+            averaging = True
         recorder.accumulate()
-    rest_records = rest_records + 1 if recorder.rows[-1][COLUMNS.index('kinetic_per_grain')] < 1e-6 else 0
+    at_rest = recorder.rows[-1][COLUMNS.index('kinetic_per_grain')] < 1e-6
+    rest_records = rest_records + 1 if at_rest and O.time > p['transient'] else 0  # counted in the window
     if rest_records >= 20 and O.time > max(20.0, p['transient']):  # at rest for 20 records: stopped
         stopping_angle = theta
         break
@@ -156,7 +164,7 @@ atomic_save_state(out / 'state.yade.gz')
 
 series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
-           'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4]),
+           'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4], g * math.sin(math.radians(theta))),
            'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta']))}
 if p['protocol'] == 'ramp':
     close_ramp_window(theta)
