@@ -93,8 +93,8 @@ RAMP_TRANSIENT ?= 100
 INCLINE_OPTS ?=
 INCLINE_DIR := $(RESULTS)/incline_H$(H)_L$(LENGTH)_k$(KAPPA_INCLINE)$(call opts_tag,$(INCLINE_OPTS))
 pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
-INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))/summary.json)
-RAMP_RUNS := $(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))/summary.json)
+INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json)
+RAMP_RUNS := $(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))_rate$(RAMP_RATE)_from$(RAMP_TRANSIENT)/summary.json)
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
 progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
 
@@ -107,22 +107,22 @@ runs: $(ALL_RUNS)
 $(SHEAR_DIR)/%/summary.json: | plugin
 	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(subst _eta, eta=,$(patsubst I%,I=%,$*)) \
-	  n=$(N) strain=$(STRAIN) transient_strain=$(TRANSIENT) $(SHEAR_OPTS) out=$(@D) > $(@D).log 2>&1 \
+	  n=$(N) strain=$(STRAIN) transient_strain=$(TRANSIENT) $(SHEAR_OPTS) out=$(@D) >> $(@D).log 2>&1 \
 	  || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
 	$(call progress,$(SHEAR_RUNS))
 
-$(INCLINE_DIR)/steady_%/summary.json: | plugin
+$(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin
 	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
 	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) \
-	  out=$(@D) > $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+	  out=$(@D) >> $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
 	$(call progress,$(INCLINE_RUNS))
 
-$(INCLINE_DIR)/ramp_%/summary.json: | plugin
+$(INCLINE_DIR)/ramp_%_rate$(RAMP_RATE)_from$(RAMP_TRANSIENT)/summary.json: | plugin
 	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py protocol=ramp $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
 	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) ramp_rate=$(RAMP_RATE) transient=$(RAMP_TRANSIENT) duration=1e5 \
-	  $(INCLINE_OPTS) out=$(@D) > $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+	  $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
 	$(call progress,$(RAMP_RUNS))
 
 # the same shear runs as a yade-batch table: bin/yade-batch -j 2 <table> yade_scripts/plane_shear.py
