@@ -133,14 +133,16 @@ shear-table:
 	} > $(SHEAR_DIR)/campaign.table; echo $(SHEAR_DIR)/campaign.table
 
 # analysis: the law table, the figures, the report; each remade when a run it reads is newer
+# the linear law is fitted up to LAW_I_MAX: above I ~ 0.2 mu* bends below the line (measured, eta = 0)
+LAW_I_MAX ?= 0.2
 $(RESULTS)/law.json: $(SHEAR_RUNS)
-	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv
+	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --I-max $(LAW_I_MAX)
 
 $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
-	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) && touch $@
+	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX) && touch $@
 
 $(RESULTS)/report.md: $(RESULTS)/figures/.done
-	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@
+	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@ --I-max $(LAW_I_MAX)
 
 law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done

@@ -41,7 +41,7 @@ def colours(keys):
     return {k: cmap(i / max(1, len(keys) - 1) * 0.9) for i, k in enumerate(keys)}
 
 
-def fig2a(runs, out_dir):
+def fig2a(runs, out_dir, I_max=np.inf):
     fig, ax = plt.subplots(figsize=(5, 4))
     steady, unsteady = points(runs, 'mu_star', steady=True), points(runs, 'mu_star', steady=False)
     col = colours(sorted(set(steady) | set(unsteady)))
@@ -49,9 +49,10 @@ def fig2a(runs, out_dir):
         if eta in steady:
             I, mu, err = steady[eta]
             ax.errorbar(I, mu, yerr=err, fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
-            if len(I) >= 2:
-                f = fit_linear(I, mu, err)
-                x = np.linspace(0, I.max() * 1.05, 50)
+            fitted = I <= I_max
+            if np.count_nonzero(fitted) >= 2:
+                f = fit_linear(I[fitted], mu[fitted], err[fitted])
+                x = np.linspace(0, I[fitted].max() * 1.05, 50)
                 ax.plot(x, f['intercept'] + f['slope'] * x, '-', color=c, lw=1)
         if eta in unsteady:
             I, mu, err = unsteady[eta]
@@ -168,10 +169,10 @@ def fig3(incline, out_dir, max_slopes=4):
     return save(fig, out_dir, 'fig3_incline')
 
 
-def all_figures(shear_dir, incline_dir, out_dir):
+def all_figures(shear_dir, incline_dir, out_dir, I_max=np.inf):
     runs = load_runs(shear_dir)
-    table = law_table(runs)
-    made = [fig2a(runs, out_dir), nu_z(runs, out_dir)]
+    table = law_table(runs, I_max)
+    made = [fig2a(runs, out_dir, I_max), nu_z(runs, out_dir)]
     if table:
         made.append(fig2b(table, out_dir))
     incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
@@ -187,8 +188,9 @@ def main(argv=None):
     ap.add_argument('--shear', required=True, help='directory with finished plane-shear runs')
     ap.add_argument('--incline', help='directory with finished incline runs')
     ap.add_argument('--out', required=True, help='directory for the figures')
+    ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max', help='fit the law up to this I')
     args = ap.parse_args(argv)
-    for path in all_figures(args.shear, args.incline, args.out):
+    for path in all_figures(args.shear, args.incline, args.out, args.I_max):
         print(path)
 
 

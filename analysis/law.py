@@ -18,14 +18,23 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import curve_fit
 
+from analysis.steady import friction_from_stress, steady_window
+
 PRESSURE_TOLERANCE = 0.03
 
 
 def load_runs(root):
-    """Every finished run under root (a directory holding summary.json), with its params.json."""
+    """Every finished run under root (a directory holding summary.json), with its params.json. mu* and its
+    error are recomputed from the run's time series (analysis.steady.friction_from_stress over strain >=
+    transient_strain), so that every run is analysed by the same, current rule."""
     runs = []
     for p in sorted(Path(root).rglob('summary.json')):
         s = json.loads(p.read_text())
+        series_file = p.parent / 'timeseries.csv'
+        if series_file.exists():
+            data = np.genfromtxt(series_file, delimiter=',', names=True)
+            window = steady_window(data['strain'], s['params']['transient_strain'])
+            s['mu_star'] = friction_from_stress(data['time'], data['int_sxy'], data['int_syy'], window)
         params_file = p.parent / 'params.json'
         s['provenance'] = json.loads(params_file.read_text()) if params_file.exists() else {}
         s['dir'] = str(p.parent)
@@ -84,8 +93,10 @@ def fit_linear(x, y, err):
             'p_value': float(stats.chi2.sf(chi2, dof)) if dof > 0 else float('nan'), 'points': int(len(x))}
 
 
-def law_table(runs):
-    """Per eta, from the steady runs: mu_s*, b from mu*(I), and nu_max, a from nu(I) = nu_max - a I."""
+def law_table(runs, I_max=np.inf):
+    """Per eta, from the steady runs with I <= I_max: mu_s*, b from mu*(I), and nu_max, a from
+    nu(I) = nu_max - a I."""
+    runs = [r for r in runs if r['params']['I'] <= I_max]
     mu, nu = points(runs, 'mu_star', steady=True), points(runs, 'nu', steady=True)
     table = {}
     for eta in mu:
@@ -109,13 +120,13 @@ def format_table(table):
     return '\n'.join(lines)
 
 
-def write_outputs(table, runs, json_path=None, csv_path=None):
+def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf):
     """The table as JSON (with the runs left out and the provenance warnings) and as CSV, each atomically."""
     if json_path:
         doc = {'law': {str(k): v for k, v in table.items()},
                'not_steady': [r['dir'] for r in runs if not is_steady(r)],
                'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) after transient_strain',
-               'warnings': provenance_check(runs), 'runs': len(runs)}
+               'warnings': provenance_check(runs), 'runs': len(runs), 'I_max': I_max if np.isfinite(I_max) else None}
         tmp = Path(str(json_path) + '.tmp')
         tmp.write_text(json.dumps(doc, indent=2) + '\n')
         tmp.replace(json_path)
@@ -136,6 +147,8 @@ def main(argv=None):
     ap.add_argument('root', help='directory with finished plane-shear runs')
     ap.add_argument('--out', help='write the law table to this JSON file')
     ap.add_argument('--csv', help='write the law table to this CSV file')
+    ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max',
+                    help='fit only the runs with I <= this (the linear law bends above I ~ 0.2 in 2D)')
     args = ap.parse_args(argv)
     runs = load_runs(args.root)
     if not runs:
@@ -145,9 +158,9 @@ def main(argv=None):
     for r in runs:
         if not is_steady(r):
             print(f"not steady, left out of the fits: {r['dir']} (<sigma_yy>/P = {r['mu_star']['syy']['mean']:.3f})")
-    table = law_table(runs)
+    table = law_table(runs, args.I_max)
     print(format_table(table))
-    write_outputs(table, runs, args.out, args.csv)
+    write_outputs(table, runs, args.out, args.csv, args.I_max)
 
 
 if __name__ == '__main__':

@@ -22,15 +22,15 @@ def settings(runs, keys):
     return ', '.join(f"{k} = {'/'.join(sorted({str(r['params'].get(k, '–')) for r in runs}))}" for k in keys)
 
 
-def shear_section(runs):
-    table = law_table(runs)
+def shear_section(runs, I_max):
+    table = law_table(runs, I_max)
     wall = sum(r.get('wall_time_s', 0) for r in runs)
     lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I', '',
              f'{len(runs)} runs: {settings(runs, ["n", "kappa", "dt_fraction", "gp", "gp_transient", "strain", "transient_strain", "seed"])}'
              ' (dt_fraction of the binary contact time of the two smallest disks; strains in units of γ̇ t).',
              'Averages after `transient_strain`; errors by block averaging (Flyvbjerg–Petersen); μ* = −⟨σxy⟩/⟨σyy⟩ '
              'from the exact time averages; a run is steady when |⟨σyy⟩/P − 1| ≤ max(0.03, 3 err). Weighted '
-             'least-squares fits over the steady runs (scipy `curve_fit`, absolute errors).', '',
+             f'least-squares fits over the steady runs with I ≤ {I_max:g} (scipy `curve_fit`, absolute errors).', '',
              '| η | μs* | b | χ²/dof | ν_max | a | points | I range |', '|---|---|---|---|---|---|---|---|']
     for eta, r in table.items():
         lines.append(f"| {eta:g} | {r['mu_s']:.4f} ± {r['mu_s_err']:.4f} | {r['b']:.3f} ± {r['b_err']:.3f} | "
@@ -76,10 +76,10 @@ def incline_section(incline):
     return lines, wall
 
 
-def report(results, shear_dir, incline_dir, out):
+def report(results, shear_dir, incline_dir, out, I_max=float('inf')):
     runs = load_runs(shear_dir)
     incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
-    shear_lines, shear_wall = shear_section(runs) if runs else ([], 0)
+    shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
     incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)
     fig_dir = Path(results) / 'figures'
     lines = [f'# Campaign report: {results}', '',
@@ -102,8 +102,9 @@ def main(argv=None):
     ap.add_argument('--shear', required=True)
     ap.add_argument('--incline')
     ap.add_argument('--out', required=True)
+    ap.add_argument('--I-max', type=float, default=float('inf'), dest='I_max')
     args = ap.parse_args(argv)
-    print(report(args.results, args.shear, args.incline, args.out))
+    print(report(args.results, args.shear, args.incline, args.out, args.I_max))
 
 
 if __name__ == '__main__':

@@ -50,3 +50,38 @@ def test_blocking_reports_unconverged_error_for_too_short_window():
     rng = np.random.default_rng(11)
     assert error_converged(ar1(2 ** 15, 0.5, 1.0, rng))          # correlation time ~3 records
     assert not error_converged(ar1(256, 0.995, 1.0, rng))        # ~400 records: window too short
+
+
+def test_adaptive_stop_happens_once_the_error_reaches_the_target_and_the_estimate_is_within_it():
+    """Synthetic stresses: sigma_yy = 1 + AR(1) noise, sigma_xy = -(0.3 sigma_yy + AR(1) noise), correlation
+    time ~20 records (integrated: 39). Stopping at the first record where target_reached says so: mu* is within 2 targets
+    of 0.3 in >= 90 % of runs, and no run stops before the theoretical error of its window is below
+    1.5 targets."""
+    from analysis.steady import target_reached
+    rng = np.random.default_rng(11)
+    from scipy.signal import lfilter
+    phi, sigma, target = 0.95, 0.02, 0.005
+    inside, too_early, stops = 0, 0, []
+    trials = 40
+    for _ in range(trials):
+        n = 40000
+        a, b = (lfilter([1.0], [1.0, -phi], rng.normal(0, sigma, n)) for _ in range(2))  # AR(1)
+        syy = 1 + a
+        sxy = -(0.3 * syy + b)
+        time = np.arange(n + 1, dtype=float)
+        int_syy, int_sxy = np.concatenate([[0], np.cumsum(syy)]), np.concatenate([[0], np.cumsum(sxy)])
+        for end in range(1000, n + 1, 500):  # a check every 500 records, like a check at each checkpoint
+            ok, f = target_reached(time[:end + 1], int_sxy[:end + 1], int_syy[:end + 1], np.arange(end + 1), target)
+            if ok:
+                break
+        assert ok, 'never reached the target'
+        stops.append(end)
+        inside += abs(f['mean'] - 0.3) < 2 * target
+        # theoretical error of mu* over `end` records: the xy noise b dominates (AR(1) variance of the mean)
+        var_b = sigma ** 2 / (1 - phi ** 2)
+        true_err = np.sqrt(var_b / end * (1 + phi) / (1 - phi))
+        too_early += true_err > 1.5 * target
+    assert inside / trials >= 0.9
+    assert too_early == 0
+    # and not wastefully late: the theoretical window for the target is 6400 records
+    assert np.median(stops) < 2 * 6400

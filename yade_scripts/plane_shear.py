@@ -17,7 +17,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
-from analysis.steady import friction_from_stress, steady_window, summarize
+from analysis.steady import friction_from_stress, steady_window, summarize, target_reached
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
@@ -135,6 +135,13 @@ while ctrl.strain < p['strain'] - 1e-12:
     O.run(max(1, int(math.ceil(chunk / (rate * O.dt)))), True)
     checkpoint(recorder)
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
+    if p['target_error'] > 0:  # adaptive run length: stop once mu* is known well enough (rule: analysis.steady)
+        cols = {c: np.array([r[COLUMNS.index(c)] for r in recorder.rows]) for c in ('strain', 'time', 'int_sxy', 'int_syy')}
+        reached, f = target_reached(cols['time'], cols['int_sxy'], cols['int_syy'],
+                                    steady_window(cols['strain'], p['transient_strain']), p['target_error'])
+        if reached:
+            print(f"target reached at strain {ctrl.strain:.2f}: mu* = {f['mean']:.4f} +- {f['err']:.4f}", flush=True)
+            break
 
 def profile_summary(profiles):
     """Mean normalised profile v_x/(gamma_dot H) against y/H and its fitted slope (1 = the imposed rate)."""
@@ -168,6 +175,7 @@ summary = {
                                          'kinetic_energy', 'mean_overlap', 'max_overlap']),
     'steady_window': {'from_strain': p['transient_strain'], 'records': int(len(window)),
                       'error': 'block averaging (Flyvbjerg-Petersen), largest level with >= 16 blocks'},
+    'strain_reached': ctrl.strain, 'stopped_at_target': bool(p['target_error'] > 0 and ctrl.strain < p['strain'] - 1e-9),
     'n': len(O.bodies), 'dt': O.dt, 'steps': O.iter, 'wall_time_s': time.time() - wall_start,
     'shear_steps_this_session': steps_shear,
     'steps_per_s': steps_shear / wall if wall > 0 else float('nan'),

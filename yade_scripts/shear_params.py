@@ -15,6 +15,7 @@ PARAMETERS = {
     'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
     'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
     'transient_strain': (2.0, lambda v: v >= 0, '>= 0'),
+    'target_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_error; 0 = run to strain)'),
     'record_strain': (0.01, lambda v: 0 < v <= 1, 'in (0, 1] (strain between records)'),
     'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0'),
     'aspect': (1.0, lambda v: 0.1 <= v <= 10, 'in [0.1, 10] (L/H)'),
