@@ -80,8 +80,8 @@ SHEAR_DIR := $(RESULTS)/shear_n$(N)_strain$(STRAIN)_from$(TRANSIENT)$(call opts_
 SHEAR_RUNS := $(foreach e,$(ETA),$(foreach i,$(I),$(SHEAR_DIR)/I$(i)_eta$(e)/summary.json))
 
 # incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes that
-# flow steadily or nearly so at H = 30: Bo 50 at 30 deg, Bo 100 at 34 deg accelerate, Bo 200 at 38 is steady)
-INCLINE ?= 0:22 50:28 100:32 200:38
+# flow at H = 30: Bo 50 at 30 deg and Bo 100 at 34 deg accelerate with mu* 0.50 and 0.62, Bo 200 at 38 is steady)
+INCLINE ?= 0:21 50:27 100:32 200:38
 RAMP ?= 0:22 50:28 100:32 200:38
 H ?= 30
 LENGTH ?= 40
