@@ -147,3 +147,30 @@ def test_batch_mode_runs_each_table_line(tmp_path):
     for name, eta in (('a', 0), ('b', 10)):
         summary = json.loads((tmp_path / name / 'summary.json').read_text())
         assert summary['params']['eta'] == eta and summary['params']['n'] == 64
+
+
+def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_path):
+    source, _ = runs(0.1, 0, 15, 3)
+    fresh, _ = runs(0.2, 0, 8, 2)
+    warm, _ = finished(tmp_path / 'warm', I=0.2, eta=0, n=200, strain=8, transient_strain=2,
+                       start_from=source['params']['out'])
+    assert warm['velocity_profile']['slope'] == pytest.approx(1.0, abs=0.03)  # the new rate is imposed
+    assert warm['stress_time_mean']['syy'] == pytest.approx(1.0, abs=0.02)
+    a, b = warm['mu_star'], fresh['mu_star']
+    assert abs(a['mean'] - b['mean']) < 3 * np.hypot(a['err'], b['err'])
+    assert abs(warm['steady']['nu']['mean'] - fresh['steady']['nu']['mean']) < 3 * np.hypot(
+        warm['steady']['nu']['err'], fresh['steady']['nu']['err']) + 0.002
+
+
+def test_warm_start_from_a_different_system_is_refused_before_anything_runs(runs, tmp_path):
+    source, _ = runs(0.1, 0, 15, 3)
+    proc = run_shear(tmp_path / 'bad_warm', I=0.2, n=300, start_from=source['params']['out'])
+    assert proc.returncode != 0 and 'start_from run has n = 200, this run n = 300' in proc.stdout + proc.stderr
+    assert not (tmp_path / 'bad_warm').exists()
+
+
+def test_adaptive_run_stops_once_friction_is_known_to_the_target(tmp_path):
+    summary, _ = finished(tmp_path / 'adaptive', I=0.2, eta=0, n=200, strain=60, transient_strain=2, target_error=0.01)
+    assert summary['stopped_at_target'] and summary['strain_reached'] < 60
+    assert summary['mu_star']['err'] <= 0.01
+    print(f"mu* known to +-0.01 after {summary['strain_reached']:.0f} strain units")

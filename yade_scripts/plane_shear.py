@@ -7,6 +7,7 @@
 # Outputs in runs/shear/<name>/ (or out=...): params.json, timeseries.csv, state.yade.gz, summary.json
 # (written last: a run without it is unfinished). Rerunning the same command continues an unfinished run
 # from its last checkpoint and leaves a finished one alone.
+import json
 import math
 import sys
 import time
@@ -55,6 +56,36 @@ def checkpoint(recorder):
     atomic_save_state(state_file)
 
 
+def set_cohesion(pull_off):
+    """Nc in the material and in every existing contact."""
+    for mat in O.materials:
+        mat.pullOff = pull_off
+    for i in O.interactions:
+        if i.isReal:
+            i.phys.pullOff = pull_off
+
+
+def start_shear(ctrl, rate, added_rate):
+    """Switch the imposed shear rate to `rate`, giving the grains `added_rate` y more mean flow.
+    Convention (homoDeform=1): velocities are total velocities, Newton adds dVelGrad.x when the velocity
+    gradient changes. A new Cell.velGrad takes effect in Newton, after this step's contacts, so: one step
+    that switches the gradient on without kicking the grains (prevVelGrad = the new gradient), then the
+    grains get the added mean flow themselves, once."""
+    O.engines = [e for e in O.engines if e.label != 'recording']  # a loaded state's recorder is replaced
+    shear = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
+    ctrl.isotropic, ctrl.shearRate = False, rate
+    O.cell.velGrad = shear
+    O.engines[-1].prevVelGrad = shear
+    O.step()
+    for b in O.bodies:
+        b.state.vel = b.state.vel + Vector3(added_rate * b.state.pos[1], 0, 0)
+    ctrl.strain = 0.0
+    O.tags['phase'] = 'shear'
+    record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
+    O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
+                                  O.engines[-1]]
+
+
 if state_file.exists():  # --- continue an unfinished run ------------------------------------------
     O.load(str(state_file))
     rows = []
@@ -69,6 +100,18 @@ if state_file.exists():  # --- continue an unfinished run ----------------------
         recorder.profiles = [(s, (heights, list(v))) for s, *v in zip(prof['strain'], *(prof[f'layer{j}'] for j in range(LAYERS)))
                              if s <= controller().strain]
     print(f'{out}: continuing from strain {controller().strain:.3f}')
+elif p['start_from']:  # --- a warm start from another run's state: new eta and shear rate, then on ---
+    source = json.loads((Path(p['start_from']) / 'params.json').read_text())  # checked by shear_params.check
+    atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
+    O.load(str(Path(p['start_from']) / 'state.yade.gz'))
+    ctrl = controller()
+    set_cohesion(p['eta'] * P * d)
+    rate = p['I'] * math.sqrt(P / m)
+    start_shear(ctrl, rate, added_rate=rate - ctrl.shearRate)
+    disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
+    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
+    checkpoint(recorder)
+    print(f"{out}: warm start from {p['start_from']} (I = {source['I']:g}, eta = {source['eta']:g})")
 else:  # --- a new run: disks, isotropic compression without cohesion, cohesion on, shear -------------
     atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
     rng = np.random.default_rng(p['seed'])
@@ -86,7 +129,6 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
     ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
     O.engines = cohesive_engines(extra=[ctrl])
-    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
 
     # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
     t_unit = math.sqrt(m / P)
@@ -102,28 +144,9 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
         raise RuntimeError(f'isotropic compression did not reach P in t = {O.time:.0f}: stress {s[0, 0]:.3f}, {s[1, 1]:.3f}')
     print(f'compressed: nu = {disk_area / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
 
-    # cohesion on: existing contacts too
-    O.materials[mat].pullOff = p['eta'] * P * d
-    for i in O.interactions:
-        if i.isReal:
-            i.phys.pullOff = p['eta'] * P * d
-    # shear. Convention (homoDeform=1): velocities are total velocities, Newton adds dVelGrad.x when the
-    # velocity gradient changes. A new Cell.velGrad takes effect in Newton, after this step's contacts, so:
-    # one step that switches the gradient on without kicking the grains (prevVelGrad = the new gradient),
-    # then the grains get the mean flow v_x = gamma_dot y themselves, once.
-    rate = p['I'] * math.sqrt(P / m)
-    shear = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
-    ctrl.isotropic, ctrl.shearRate = False, rate
-    O.cell.velGrad = shear
-    O.engines[-1].prevVelGrad = shear
-    O.step()
-    for b in O.bodies:
-        b.state.vel = b.state.vel + Vector3(rate * b.state.pos[1], 0, 0)
-    ctrl.strain = 0.0
-    O.tags['phase'] = 'shear'
-    record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
-    O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
-                                  O.engines[-1]]
+    set_cohesion(p['eta'] * P * d)
+    start_shear(ctrl, p['I'] * math.sqrt(P / m), added_rate=p['I'] * math.sqrt(P / m))
+    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
     checkpoint(recorder)
 
 # --- run to the target strain, checkpointing ------------------------------------------------------------

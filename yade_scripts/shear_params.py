@@ -1,4 +1,7 @@
 """Parameters of the plane shear scene: defaults (the paper's), allowed ranges, checks before anything runs."""
+import json
+from pathlib import Path
+
 from scene_params import check_ranges
 
 # name: (default, check, allowed range as said in the error)
@@ -19,6 +22,7 @@ PARAMETERS = {
     'record_strain': (0.01, lambda v: 0 < v <= 1, 'in (0, 1] (strain between records)'),
     'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0'),
     'aspect': (1.0, lambda v: 0.1 <= v <= 10, 'in [0.1, 10] (L/H)'),
+    'start_from': ('', lambda v: isinstance(v, str), 'a run directory ("" = a fresh packing): warm start from its state'),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/shear/<name>)'),
 }
 
@@ -30,7 +34,25 @@ def check(params):
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
     for k in ('n', 'seed'):
         full[k] = int(full[k])
+    if full['start_from']:
+        check_warm_start(full)
     return full
+
+
+# settings a warm start must share with the run it starts from (I and eta may differ)
+WARM_START_SHARED = ('n', 'kappa', 'e', 'mu', 'kt_over_kn', 'gp', 'dt_fraction', 'aspect')
+
+
+def check_warm_start(p):
+    """The run to start from must exist and share WARM_START_SHARED; ValueError names what differs."""
+    source = Path(p['start_from'])
+    if not (source / 'state.yade.gz').exists() or not (source / 'params.json').exists():
+        raise ValueError(f"plane shear: start_from = {p['start_from']!r} must be a plane-shear run directory with "
+                         "params.json and state.yade.gz")
+    src = json.loads((source / 'params.json').read_text())
+    for k in WARM_START_SHARED:
+        if src.get(k) != p[k]:
+            raise ValueError(f"plane shear: start_from run has {k} = {src.get(k)!r}, this run {k} = {p[k]!r}: they must match")
 
 
 def run_name(p):
