@@ -51,28 +51,32 @@ def shear_section(runs, I_max):
 
 def incline_section(incline):
     wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
-    lines = ['## Incline', '', '| protocol | Bo_g | θ | regime | stopping angle | bulk μ* (tan θ) | bulk I | plug (d) | '
-             'surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|']
+    lines = ['## Incline', '', '| protocol | Bo_g | θ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
+             'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|']
     for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
         p = s['params']
         stop = f"{s['stopping_angle']:.2f}°" if s.get('stopping_angle') is not None else '–'
         if 'bulk_mu_star' in s:
-            bulk = f"{s['bulk_mu_star']:.4f} ({s['tan_theta']:.4f}) | {s['bulk_I_mean']:.3f} | {s['plug_thickness']:.1f} | {s['surface_velocity']:.2f}"
+            bulk = (f"{s['bulk_mu_star']:.4f} ± {s.get('bulk_mu_star_err', float('nan')):.4f} ({s['tan_theta']:.4f}) | "
+                    f"{s.get('bulk_unsteadiness', float('nan')):+.3f} | {s['bulk_I_mean']:.3f} | {s['plug_thickness']:.1f} | "
+                    f"{s['surface_velocity']:.2f}")
         else:
-            bulk = '– | – | – | –'
+            bulk = '– | – | – | – | –'
         lines.append(f"| {p['protocol']} | {p['Bo']:g} | {p['theta']:g}° | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
     ramps = [(s, s['ramp_windows']) for s, _ in incline if s.get('ramp_windows')]
     if ramps:
         lines += ['', 'Ramp windows (profiles averaged over each span of slope):', '',
-                  '| Bo_g | θ window | bulk μ* (tan θ) | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|']
+                  '| Bo_g | θ window | bulk μ* (tan θ) | unsteadiness | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|---|']
         for s, windows in ramps:
             for w in windows:
                 lines.append(f"| {s['params']['Bo']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
-                             f"({w['tan_theta']:.4f}) | {w['bulk_I_mean']:.3f} | {w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
+                             f"({w['tan_theta']:.4f}) | {w.get('bulk_unsteadiness', float('nan')):+.3f} | {w['bulk_I_mean']:.3f} | "
+                             f"{w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
     if incline:
         p = incline[0][0]['params']
         lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base = {p['kappa']:g}, dt = t_c × {p['dt_fraction']:g}. "
-                  'Plug: the surface layer sheared at less than 10 % of the largest shear rate.']
+                  'Plug: below the dilute surface skin, the top of the layer sheared at less than 10 % of the largest shear rate. '
+                  'Unsteadiness: share of the driving weight that went into accelerating the flow (0 = steady).']
     return lines, wall
 
 
