@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-kernel bench bench-shear stability clean
+.PHONY: help setup deps yade plugin test test-kernel bench bench-shear stability profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
@@ -24,6 +24,7 @@ help:
 	@echo "make shear-table  the shear campaign as a yade-batch table"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
+	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
@@ -56,6 +57,11 @@ bench: plugin
 
 clean:
 	rm -rf $(BUILD)
+
+# where the time of a step goes, per engine, in a saved steady state (RUN = a plane-shear run directory)
+RUN ?= $(SHEAR_DIR)/I0.05_eta0
+profile: plugin
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/profile_step.py $(RUN) 3000 2>/dev/null | grep -v '^TCP\|^XMLRPC\|^Welcome\|^Using\|^Running'
 
 # where the time step and the controller's gp make plane shear fail: results/stability.csv and .png
 stability: plugin
