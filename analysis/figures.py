@@ -2,7 +2,7 @@
 
     python3 -m analysis.figures --shear SHEAR_DIR [--incline INCLINE_DIR] --out FIG_DIR
 
-fig2a_mu_of_I       mu*(I) per eta, with the fitted law (open symbols: runs not steady, left out of the fit)
+fig2a_mu_of_I       mu*(I) per eta, with the fitted law (open: runs not steady; light: beyond the fitted I range)
 fig2b_law_params    mu_s*(eta) and b(eta) with their standard errors
 fig2cf_mu_of_eta    mu* against eta at I = 0.01, 0.025, 0.05, 0.1: the plane-shear law against the incline layers
 fig3_incline        velocity v(y) and inertial number I(y) profiles for each Bo_g and slope
@@ -48,8 +48,10 @@ def fig2a(runs, out_dir, I_max=np.inf):
     for eta, c in col.items():
         if eta in steady:
             I, mu, err = steady[eta]
-            ax.errorbar(I, mu, yerr=err, fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
             fitted = I <= I_max
+            ax.errorbar(I[fitted], mu[fitted], yerr=err[fitted], fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
+            if np.any(~fitted):  # steady but beyond the fitted range: lighter
+                ax.errorbar(I[~fitted], mu[~fitted], yerr=err[~fitted], fmt='o', color=c, alpha=0.4, capsize=2)
             if np.count_nonzero(fitted) >= 2:
                 f = fit_linear(I[fitted], mu[fitted], err[fitted])
                 x = np.linspace(0, I[fitted].max() * 1.05, 50)
