@@ -155,7 +155,7 @@ def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_p
     warm, _ = finished(tmp_path / 'warm', I=0.2, eta=0, n=200, strain=8, transient_strain=2,
                        start_from=source['params']['out'])
     assert warm['velocity_profile']['slope'] == pytest.approx(1.0, abs=0.03)  # the new rate is imposed
-    assert warm['stress_time_mean']['syy'] == pytest.approx(1.0, abs=0.02)
+    assert warm['stress_time_mean']['syy'] == pytest.approx(1.0, abs=0.03)  # the law's steady rule; fresh runs at I = 0.2 show +2-3 %
     a, b = warm['mu_star'], fresh['mu_star']
     assert abs(a['mean'] - b['mean']) < 3 * np.hypot(a['err'], b['err'])
     assert abs(warm['steady']['nu']['mean'] - fresh['steady']['nu']['mean']) < 3 * np.hypot(
