@@ -36,15 +36,10 @@ class InclineRecorder:
         weighting as the weight above): for the momentum balance of the layers over a window."""
         n = self.layers
         per_layer, share = np.zeros((2, n)), np.zeros((2, n))
-        for b in O.bodies:
-            if not b.dynamic:
-                continue
-            j = self.layer_of(b.state.pos[1])
-            if j is None:
-                continue
+        for b, j, below in self.layered_grains():
             p = np.array([b.state.mass * b.state.vel[0], b.state.mass * b.state.vel[1]])
             per_layer[:, j] += p
-            share[:, j] += p * ((b.state.pos[1] - self.base_top) / self.layer - j)
+            share[:, j] += p * below
         return np.cumsum(per_layer[:, ::-1], axis=1)[:, ::-1] - per_layer + share
 
     def reset_sums(self):
@@ -74,6 +69,14 @@ class InclineRecorder:
                 out.append(((s1['syy'] - s0['syy']) / area, (s1['sxy'] - s0['sxy']) / area))
         return out
 
+    def layered_grains(self):
+        """(body, layer, share of the layer's planes below its centre) for each flowing grain in the layers."""
+        for b in O.bodies:
+            if b.dynamic:
+                j = self.layer_of(b.state.pos[1])
+                if j is not None:
+                    yield b, j, (b.state.pos[1] - self.base_top) / self.layer - j
+
     def layer_of(self, y):
         j = int(math.floor((y - self.base_top) / self.layer))
         return j if 0 <= j < self.layers else None
@@ -93,15 +96,9 @@ class InclineRecorder:
     def accumulate(self):
         """Add one snapshot to the layer sums (called in the averaging window)."""
         s = self.sums
-        for b in O.bodies:
-            if not b.dynamic:
-                continue
-            j = self.layer_of(b.state.pos[1])
-            if j is None:
-                continue
+        for b, j, below in self.layered_grains():
             s['disk_area'][j] += math.pi * b.shape.radius ** 2
-            # for the layer average of the weight above a plane: the share of the layer lying below this centre
-            s['mass_above_in_layer'][j] += b.state.mass * ((b.state.pos[1] - self.base_top) / self.layer - j)
+            s['mass_above_in_layer'][j] += b.state.mass * below  # for the layer average of the weight above a plane
             s['mass'][j] += b.state.mass
             s['momentum_x'][j] += b.state.mass * b.state.vel[0]
         self.stress_marks.append(self.integrals())
