@@ -94,6 +94,39 @@ def bagnold_exponent(y, v, surface, mask):
     return float(alpha)
 
 
+STOP_FRACTION = 0.01  # the flow has stopped below this fraction of its largest mean velocity after the transient
+STOP_RECORDS = 20     # ... for this many records in a row
+REST_ENERGY = 1e-6    # or at rest: kinetic energy per grain below this (m g d)
+
+
+class StopRule:
+    """Whether the flow has stopped, record by record after `transient`: STOP_RECORDS records in a row where
+    the grains are at rest (kinetic energy per grain < REST_ENERGY) or the mean velocity is below
+    STOP_FRACTION of its largest value since `transient`. A cohesive layer can go on creeping slowly after
+    its arrest (seen: U falling from 0.4 to 0.03 within one degree of a ramp, then decaying over six
+    degrees); the creep is not counted as flow."""
+
+    def __init__(self, transient):
+        self.transient, self.u_max, self.run = transient, 0.0, 0
+
+    def update(self, time, mean_velocity, kinetic_per_grain):
+        if time <= self.transient:
+            return False
+        self.u_max = max(self.u_max, abs(mean_velocity))
+        still = kinetic_per_grain < REST_ENERGY or abs(mean_velocity) < STOP_FRACTION * self.u_max
+        self.run = self.run + 1 if still else 0
+        return self.run >= STOP_RECORDS
+
+
+def stopped_at(time, mean_velocity, kinetic_per_grain, transient):
+    """Index of the record where StopRule first says stopped (None if never): for saved time series."""
+    rule = StopRule(transient)
+    for i, (t, u, k) in enumerate(zip(time, mean_velocity, kinetic_per_grain)):
+        if rule.update(t, u, k):
+            return i
+    return None
+
+
 def regime(time, mean_velocity, kinetic_per_grain, g_sin_theta, rest=1e-6, threshold=0.02):
     """'stopped' when the grains are at rest at the end (kinetic energy per grain below `rest` m g d);
     else from the mean acceleration a of the flow over the second half of the run (slope of a line fitted

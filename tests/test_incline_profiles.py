@@ -31,3 +31,14 @@ def test_regime_from_the_mean_acceleration():
     assert regime(t, 3 - 0.03 * g_sin * t, rest, g_sin) == 'decelerating'
     assert regime(t, np.zeros_like(t), np.full_like(t, 1e-8), g_sin) == 'stopped'
     assert bulk_mask(Y, SURFACE).sum() == 19  # 3 d away from the base and from the surface
+
+
+def test_stop_rule_counts_a_slow_creep_after_arrest_as_stopped():
+    from analysis.incline_profiles import STOP_RECORDS, stopped_at
+    t = np.arange(400) * 0.5
+    u = np.where(t < 100, 5.0, 5.0 * np.exp(-(t - 100)))  # arrest at t = 100 ...
+    u = np.maximum(u, 0.02 * np.exp(-(t - 100) / 200))    # ... then a creep at 0.4 % of the flow, decaying slowly
+    k = 0.5 * u ** 2                                      # above the rest energy throughout the creep
+    i = stopped_at(t, u, k, transient=10)
+    assert i is not None and 100 < t[i] <= 100 + 0.5 * (STOP_RECORDS + 12)
+    assert stopped_at(t, np.full_like(t, 3.0), np.full_like(t, 4.5), transient=10) is None  # a steady flow

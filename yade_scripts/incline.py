@@ -17,7 +17,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat
 
-from analysis.incline_profiles import bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
+from analysis.incline_profiles import StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from incline_params import PARAMETERS, check, run_name
@@ -83,7 +83,7 @@ recorder = InclineRecorder(O.engines[-2], L)
 # and averages the profiles over each span of ramp_window degrees (quasi-steady windows)
 theta = p['theta']
 record_steps = max(1, int(round(p['record_time'] / O.dt)))
-rest_records = 0
+stop_rule = StopRule(p['transient'])
 stopping_angle = None
 window_from, ramp_windows, ramp_rows = p['theta'], [], []
 
@@ -148,9 +148,8 @@ while O.time < p['duration']:
             recorder.reset_sums()
             averaging = True
         recorder.accumulate()
-    at_rest = recorder.rows[-1][COLUMNS.index('kinetic_per_grain')] < 1e-6
-    rest_records = rest_records + 1 if at_rest and O.time > p['transient'] else 0  # counted in the window
-    if rest_records >= 20 and O.time > max(20.0, p['transient']):  # at rest for 20 records: stopped
+    row = recorder.rows[-1]
+    if stop_rule.update(row[0], row[3], row[4]) and O.time > 20.0:  # the rule: analysis.incline_profiles.StopRule
         stopping_angle = theta
         break
     if theta <= 0:
