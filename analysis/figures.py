@@ -99,6 +99,7 @@ def load_incline(root):
     out = []
     for s_path in sorted(Path(root).rglob('summary.json')) if root else []:
         s = json.loads(s_path.read_text())
+        s['dir'] = str(s_path.parent)
         profs = {}
         steady_file, ramp_file = s_path.parent / 'profiles.csv', s_path.parent / 'profiles_ramp.csv'
         if steady_file.exists():

@@ -97,6 +97,7 @@ def bagnold_exponent(y, v, surface, mask):
 STOP_FRACTION = 0.01  # the flow has stopped below this fraction of its largest mean velocity after the transient
 STOP_RECORDS = 20     # ... for this many records in a row
 REST_ENERGY = 1e-6    # or at rest: kinetic energy per grain below this (m g d)
+FLOW_VELOCITY = 0.1   # a layer whose mean velocity never exceeds this (sqrt(g d)) after the transient never flowed
 
 
 class StopRule:

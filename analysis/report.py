@@ -8,7 +8,10 @@ import json
 import os
 from pathlib import Path
 
+import numpy as np
+
 from analysis.figures import load_incline
+from analysis.incline_profiles import stopped_at
 from analysis.law import is_steady, law_table, load_runs, provenance_check
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
@@ -49,13 +52,27 @@ def shear_section(runs, I_max):
     return lines, wall
 
 
+def stopping_angle(summary):
+    """The ramp's stopping angle by the current rule (analysis.incline_profiles.StopRule), recomputed from the
+    saved time series so that runs made under an older rule are read alike."""
+    if summary['params']['protocol'] != 'ramp' or summary['regime'] != 'stopped' or summary.get('flowed') is False:
+        return None
+    series_file = Path(summary['dir']) / 'timeseries.csv'
+    if not series_file.exists():
+        return summary.get('stopping_angle')
+    d = np.genfromtxt(series_file, delimiter=',', names=True)
+    i = stopped_at(d['time'], d['mean_velocity'], d['kinetic_per_grain'], summary['params']['transient'])
+    return float(d['theta'][i]) if i is not None else summary.get('stopping_angle')
+
+
 def incline_section(incline):
     wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
     lines = ['## Incline', '', '| protocol | Bo_g | θ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
              'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|']
     for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
         p = s['params']
-        stop = f"{s['stopping_angle']:.2f}°" if s.get('stopping_angle') is not None else '–'
+        stop = stopping_angle(s)
+        stop = f'{stop:.2f}°' if stop is not None else ('never flowed' if s.get('flowed') is False else '–')
         if 'bulk_mu_star' in s:
             bulk = (f"{s['bulk_mu_star']:.4f} ± {s.get('bulk_mu_star_err', float('nan')):.4f} ({s['tan_theta']:.4f}) | "
                     f"{s.get('bulk_unsteadiness', float('nan')):+.3f} | {s['bulk_I_mean']:.3f} | {s['plug_thickness']:.1f} | "

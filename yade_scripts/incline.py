@@ -17,7 +17,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat
 
-from analysis.incline_profiles import StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
+from analysis.incline_profiles import FLOW_VELOCITY, StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from incline_params import PARAMETERS, check, run_name
@@ -164,7 +164,13 @@ atomic_save_state(out / 'state.yade.gz')
 series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
            'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4], g * math.sin(math.radians(theta))),
-           'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta']))}
+           'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta'])),
+           # a layer that never flowed after the transient has no stopping angle (seen: a cohesive block rocking
+           # on its tangential springs at Bo 200, 38 degrees, U within +-0.1 and decaying)
+           'max_velocity_after_transient': stop_rule.u_max,
+           'flowed': stop_rule.u_max > FLOW_VELOCITY * math.sqrt(g * d)}
+if not summary['flowed']:
+    summary['stopping_angle'] = None
 if p['protocol'] == 'ramp':
     close_ramp_window(theta)
     if ramp_rows:
