@@ -29,7 +29,7 @@ def shear_section(runs, I_max):
     table = law_table(runs, I_max)
     wall = sum(r.get('wall_time_s', 0) for r in runs)
     lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I', '',
-             f'{len(runs)} runs: {settings(runs, ["n", "kappa", "dt_fraction", "gp", "gp_transient", "strain", "transient_strain", "seed"])}'
+             f'{len(runs)} runs: {settings(runs, ["n", "kappa", "dt_fraction", "gp", "strain", "transient_strain", "seed"])}'
              ' (dt_fraction of the binary contact time of the two smallest disks; strains in units of γ̇ t).',
              'Averages after `transient_strain`; errors by block averaging (Flyvbjerg–Petersen); μ* = −⟨σxy⟩/⟨σyy⟩ '
              'from the exact time averages; a run is steady when |⟨σyy⟩/P − 1| ≤ max(0.03, 3 err). Weighted '
