@@ -94,11 +94,14 @@ def nu_z(runs, out_dir):
     return save(fig, out_dir, 'nu_z_of_I')
 
 
-def load_incline(root):
-    """[(summary, {window label: profiles dict})] for every finished incline run under root."""
+def load_incline(roots):
+    """[(summary, {window label: profiles dict})] for every finished incline run under the root(s)."""
     out = []
-    for s_path in sorted(Path(root).rglob('summary.json')) if root else []:
+    roots = [roots] if isinstance(roots, (str, Path)) else list(roots or [])
+    for s_path in sorted(p for root in roots for p in Path(root).rglob('summary.json')):
         s = json.loads(s_path.read_text())
+        if 'protocol' not in s.get('params', {}):
+            continue  # not an incline run
         s['dir'] = str(s_path.parent)
         profs = {}
         steady_file, ramp_file = s_path.parent / 'profiles.csv', s_path.parent / 'profiles_ramp.csv'
@@ -172,13 +175,13 @@ def fig3(incline, out_dir, max_slopes=4):
     return save(fig, out_dir, 'fig3_incline')
 
 
-def all_figures(shear_dir, incline_dir, out_dir, I_max=np.inf):
+def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
     runs = load_runs(shear_dir)
     table = law_table(runs, I_max)
     made = [fig2a(runs, out_dir, I_max), nu_z(runs, out_dir)]
     if table:
         made.append(fig2b(table, out_dir))
-    incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
+    incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     if incline:
         made.append(fig3(incline, out_dir))
         if table:
@@ -189,7 +192,7 @@ def all_figures(shear_dir, incline_dir, out_dir, I_max=np.inf):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--shear', required=True, help='directory with finished plane-shear runs')
-    ap.add_argument('--incline', help='directory with finished incline runs')
+    ap.add_argument('--incline', nargs='*', default=[], help='directories with finished incline runs')
     ap.add_argument('--out', required=True, help='directory for the figures')
     ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max', help='fit the law up to this I')
     args = ap.parse_args(argv)

@@ -67,8 +67,8 @@ def stopping_angle(summary):
 
 def incline_section(incline):
     wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
-    lines = ['## Incline', '', '| protocol | Bo_g | θ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
-             'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|']
+    lines = ['## Incline', '', '| protocol | Bo_g | θ | κ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
+             'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
         p = s['params']
         stop = stopping_angle(s)
@@ -79,7 +79,7 @@ def incline_section(incline):
                     f"{s['surface_velocity']:.2f}")
         else:
             bulk = '– | – | – | – | –'
-        lines.append(f"| {p['protocol']} | {p['Bo']:g} | {p['theta']:g}° | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
+        lines.append(f"| {p['protocol']} | {p['Bo']:g} | {p['theta']:g}° | {p['kappa']:g} | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
     ramps = [(s, s['ramp_windows']) for s, _ in incline if s.get('ramp_windows')]
     if ramps:
         lines += ['', 'Ramp windows (profiles averaged over each span of slope):', '',
@@ -91,15 +91,15 @@ def incline_section(incline):
                              f"{w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
     if incline:
         p = incline[0][0]['params']
-        lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base = {p['kappa']:g}, dt = t_c × {p['dt_fraction']:g}. "
+        lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base, dt = t_c × {p['dt_fraction']:g}. "
                   'Plug: below the dilute surface skin, the top of the layer sheared at less than 10 % of the largest shear rate. '
                   'Unsteadiness: share of the driving weight that went into accelerating the flow (0 = steady).']
     return lines, wall
 
 
-def report(results, shear_dir, incline_dir, out, I_max=float('inf')):
+def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = load_runs(shear_dir)
-    incline = load_incline(incline_dir) if incline_dir and Path(incline_dir).exists() else []
+    incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
     incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)
     fig_dir = Path(results) / 'figures'
@@ -121,7 +121,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--results', required=True)
     ap.add_argument('--shear', required=True)
-    ap.add_argument('--incline')
+    ap.add_argument('--incline', nargs='*', default=[])
     ap.add_argument('--out', required=True)
     ap.add_argument('--I-max', type=float, default=float('inf'), dest='I_max')
     args = ap.parse_args(argv)
