@@ -38,11 +38,25 @@ void PlaneShearController::measureStress()
 		        = Body::byId(I->getId2(), scene)->state->pos + cell.intrShiftPos(I->cellDist) - Body::byId(I->getId1(), scene)->state->pos;
 		c += (phys->normalForce + phys->shearForce) * branch.transpose(); // force on 2, branch 1 -> 2
 	}
-	Matrix3r k = Matrix3r::Zero();
+	// kinetic part relative to the mean flow about the centre of mass: v' = v - v_cm - velGrad (x - x_cm).
+	// Relative to velGrad x alone, a drift of the centre of mass (the height rule's velocity kicks do not
+	// conserve momentum) shows up as a uniform velocity offset and biases sigma_xx and sigma_xy.
+	Real     mass = 0;
+	Vector3r momentum = Vector3r::Zero(), moment = Vector3r::Zero();
 	for (const auto& b : *scene->bodies) {
 		if (!b || !b->isDynamic()) continue;
-		const Vector3r v = b->state->vel - cell.velGrad * b->state->pos; // relative to the mean flow
-		k += b->state->mass * v * v.transpose();
+		mass += b->state->mass;
+		momentum += b->state->mass * b->state->vel;
+		moment += b->state->mass * b->state->pos;
+	}
+	Matrix3r k = Matrix3r::Zero();
+	if (mass > 0) {
+		const Vector3r vCm = momentum / mass, xCm = moment / mass;
+		for (const auto& b : *scene->bodies) {
+			if (!b || !b->isDynamic()) continue;
+			const Vector3r v = b->state->vel - vCm - cell.velGrad * (b->state->pos - xCm);
+			k += b->state->mass * v * v.transpose();
+		}
 	}
 	contactStress = c / area;
 	kineticStress = k / area;
