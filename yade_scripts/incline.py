@@ -133,21 +133,17 @@ ramp_columns = []
 averaging = False
 while O.time < p['duration']:
     O.run(record_steps, True)
-    if p['protocol'] == 'ramp' and O.time > p['transient']:
-        if not averaging:
-            recorder.reset_sums()
-            averaging = True
-        theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
-        newton.gravity = Vector3(*gravity(theta))
-        recorder.accumulate()
-        if window_from - theta >= p['ramp_window']:
-            close_ramp_window(theta)
-    recorder.record(theta)
-    if p['protocol'] == 'steady' and O.time >= p['transient']:
+    if O.time >= p['transient']:
         if not averaging:  # the window starts here: stress integrals and momenta are taken from now
             recorder.reset_sums()
             averaging = True
+        if p['protocol'] == 'ramp':
+            theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
+            newton.gravity = Vector3(*gravity(theta))
         recorder.accumulate()
+        if p['protocol'] == 'ramp' and window_from - theta >= p['ramp_window']:
+            close_ramp_window(theta)
+    recorder.record(theta)
     row = recorder.rows[-1]
     if stop_rule.update(row[0], row[3], row[4]) and O.time > 20.0:  # the rule: analysis.incline_profiles.StopRule
         stopping_angle = theta
