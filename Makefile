@@ -8,13 +8,14 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-kernel bench bench-shear stability profile clean
+.PHONY: help setup deps yade plugin test test-kernel bench bench-shear bench-deps bench-lammps stability profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), 1 and 2 threads, n = 1000 and 4000"
+	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS, interleaved, one core each (make bench-deps first)"
 	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
 	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
 	@echo "make ramps        incline ramps lowering the slope from RAMP=\"Bo:theta ...\" until the flow stops (RAMP_RATE)"
@@ -71,6 +72,15 @@ stability: plugin
 bench-shear: plugin
 	@for rep in 1 2 3; do for n in 1000 4000; do for j in 1 2; do \
 	  bin/yade -j $$j -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; done; done; done
+
+# LAMMPS (PyPI wheel, GRANULAR package, with the wheel's MPICH) for the throughput comparison, outside the checkout
+BENCH_VENV ?= $(HOME)/.cache/cohesive-flows/bench-venv
+bench-deps:
+	[ -x $(BENCH_VENV)/bin/python ] || $(PYTHON) -m venv --system-site-packages $(BENCH_VENV)
+	$(BENCH_VENV)/bin/pip install -q "lammps[mpi]==2025.7.22.2.0"
+
+bench-lammps: plugin
+	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------
 # Each run is its output directory; its summary.json (written last, atomically) is the file target,
