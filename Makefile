@@ -14,7 +14,7 @@ help:
 	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
-	@echo "make bench-shear  plane shear throughput (disk-steps/s), 1 and 2 threads, n = 1000 and 4000"
+	@echo "make bench-shear  plane shear throughput (disk-steps/s), lean path and stock engines (1 and 2 threads), n = 1000 and 4000"
 	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS, interleaved, one core each (make bench-deps first)"
 	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
 	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
@@ -69,9 +69,12 @@ stability: plugin
 	$(PYTHON) bench/stability.py results
 
 # Plane shear throughput, 1 and 2 threads, n = 1000 and 4000, interleaved.
-bench-shear: plugin
-	@for rep in 1 2 3; do for n in 1000 4000; do for j in 1 2; do \
-	  bin/yade -j $$j -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; done; done; done
+# (the lean path is serial; YADE's stock engines run on OpenMP threads: one run per core is the campaigns' way)
+bench-shear: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
+	@for rep in 1 2 3; do for n in 1000 4000; do \
+	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; \
+	  for j in 1 2; do OMP_NUM_THREADS=$$j bin/yade -j $$j -n -x bench/shear_throughput.py $$n 5000 stock 2>/dev/null | grep RESULT; done; \
+	done; done
 
 # LAMMPS (PyPI wheel, GRANULAR package, with the wheel's MPICH) for the throughput comparison, outside the checkout
 BENCH_VENV ?= $(HOME)/.cache/cohesive-flows/bench-venv
@@ -79,7 +82,11 @@ bench-deps:
 	[ -x $(BENCH_VENV)/bin/python ] || $(PYTHON) -m venv --system-site-packages $(BENCH_VENV)
 	$(BENCH_VENV)/bin/pip install -q "lammps[mpi]==2025.7.22.2.0"
 
-bench-lammps: plugin
+# both engines start from the same steady sheared cell, made once by our scene (3 strain units)
+runs/bench_cells/cell_n%.json: | plugin
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/prepare_cell.py $* 3 2>&1 | grep RESULT
+
+bench-lammps: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------

@@ -159,11 +159,12 @@ def fig3(incline, out_dir, max_slopes=4):
     bonds = sorted({s['params']['Bo'] for s, _ in incline})
     col = colours(bonds)
     styles = ['-', '--', ':', '-.']
+    kappas = {s['params']['kappa'] for s, _ in incline}  # named in the legend when runs differ in stiffness
     for s, profs in incline:
         flowing = [(th, p) for th, p in sorted(profs.items(), reverse=True) if np.nanmax(np.abs(p['v'])) > 1e-2]
         for k, (th, prof) in enumerate(flowing[::max(1, len(flowing) // max_slopes)][:max_slopes]):
             inside = prof['y'] < surface_of(prof)
-            label = f"Bo = {s['params']['Bo']:g}, θ = {th:g}°"
+            label = f"Bo = {s['params']['Bo']:g}, θ = {th:g}°" + (f", κ = {s['params']['kappa']:g}" if len(kappas) > 1 else '')
             ax_v.plot(prof['v'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']], label=label)
             ax_i.plot(prof['I'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']])
     ax_v.set_xlabel('velocity v(y) / √(g d)')

@@ -83,10 +83,10 @@ def incline_section(incline):
     ramps = [(s, s['ramp_windows']) for s, _ in incline if s.get('ramp_windows')]
     if ramps:
         lines += ['', 'Ramp windows (profiles averaged over each span of slope):', '',
-                  '| Bo_g | θ window | bulk μ* (tan θ) | unsteadiness | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|---|']
+                  '| Bo_g | κ | θ window | bulk μ* (tan θ) | unsteadiness | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|---|---|']
         for s, windows in ramps:
             for w in windows:
-                lines.append(f"| {s['params']['Bo']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
+                lines.append(f"| {s['params']['Bo']:g} | {s['params']['kappa']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
                              f"({w['tan_theta']:.4f}) | {w.get('bulk_unsteadiness', float('nan')):+.3f} | {w['bulk_I_mean']:.3f} | "
                              f"{w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
     if incline:

@@ -1,17 +1,23 @@
-"""The benchmark packing shared by the YADE and LAMMPS throughput scripts (plain Python, no YADE).
+"""The benchmark cell shared by the YADE and LAMMPS throughput scripts (plain Python, no YADE).
 
-n polydisperse disks (d uniform in [0.8, 1.2]) on a square lattice at slight overlap in a periodic
-square cell, so that both engines start from the very same dense state.
+n polydisperse disks (d uniform in [0.8, 1.2]) in a periodic square cell, sheared at I = 0.05 under
+P = 1. bench/prepare_cell.py takes them from a lattice to a steady sheared state with our scene and saves
+positions, velocities and spins (cell_file); both engines start from that same steady state, so that
+the throughput is that of a steady dense flow, not of a relaxing lattice.
 """
+import json
 import math
+import os
 import random
+from pathlib import Path
 
-SPACING = 0.93  # a lattice at slight overlap: dense from the first step
+SPACING = 1.0  # solid fraction 0.80 on the lattice, near the steady value at I = 0.05
 KN = 1e4        # kn / P with P = 1
 GP = 100.0      # gp / sqrt(m kn) = 1 for m = 1
 SHEAR_RATE = 0.05  # I = 0.05 at P = 1, m = 1, d = 1
 RESTITUTION, MU, KT_OVER_KN = 0.1, 0.4, 0.5
 DENSITY = 4 / math.pi  # a disk of diameter 1 has mass 1
+CELLS = Path(__file__).resolve().parents[1] / 'runs' / 'bench_cells'
 
 
 def lattice(n, seed=1):
@@ -27,3 +33,21 @@ def time_step():
     ln_e = math.log(RESTITUTION)
     ratio = -ln_e / math.sqrt(math.pi ** 2 + ln_e ** 2)
     return math.pi * math.sqrt(0.32 / KN) / math.sqrt(1 - ratio ** 2) / 50
+
+
+def cell_file(n):
+    return CELLS / f'cell_n{n}.json'
+
+
+def save_cell(n, cell):
+    """cell: {'L', 'H', 'xy' (tilt), 'disks': [[x, y, r, vx, vy, wz], ...]}; written atomically."""
+    CELLS.mkdir(parents=True, exist_ok=True)
+    tmp = cell_file(n).with_suffix('.tmp')
+    tmp.write_text(json.dumps(cell))
+    os.replace(tmp, cell_file(n))
+
+
+def load_cell(n):
+    if not cell_file(n).exists():
+        raise SystemExit(f'{cell_file(n)} is missing: bin/yade -n -x bench/prepare_cell.py {n} (make bench-lammps does it)')
+    return json.loads(cell_file(n).read_text())

@@ -1,9 +1,10 @@
 # The benchmark shear cell of bench/shear_throughput.py in LAMMPS (GRANULAR package), for a throughput
-# ratio against the engine a user would pick instead: the same disks, lattice and time step, Hookean
+# ratio against the engine a user would pick instead: the same disks, state and time step, Hookean
 # normal force with the restitution e per pair, linear tangential spring with Coulomb bound, no
 # rolling friction, Lees-Edwards shear at rate 0.05 (fix deform xy erate, remap v) and the height
-# following the pressure (fix deform/pressure y). Runs with the PyPI wheel `lammps` (make bench-deps):
-#   bench/lammps_shear.py N [STEPS] [WARMUP]   (prints one RESULT line)
+# following the pressure (fix deform/pressure y, the same gain and strain-rate cap as our controller).
+# Runs with the PyPI wheel `lammps` (make bench-deps); bench/vs_lammps.py sets the environment.
+#   bench/lammps_shear.py N [STEPS]   (prints one RESULT line)
 import os
 import sys
 import tempfile
@@ -12,19 +13,21 @@ import time
 from lammps import lammps
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from bench.dense_lattice import DENSITY, GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, lattice, time_step
+from bench.dense_lattice import DENSITY, GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, load_cell, time_step
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
-steps = int(sys.argv[2]) if len(sys.argv) > 2 else 3000
-warmup = int(sys.argv[3]) if len(sys.argv) > 3 else 20000  # steps to relax the lattice into a steady dense flow
-side, grains = lattice(n)
+steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
+cell = load_cell(n)
 with tempfile.NamedTemporaryFile('w', suffix='.data', delete=False) as f:
-    f.write(f'disks\n\n{n} atoms\n1 atom types\n0 {side} xlo xhi\n0 {side} ylo yhi\n-0.5 0.5 zlo zhi\n0 0 0 xy xz yz\n\n'
-            'Atoms # sphere\n\n')
-    f.writelines(f'{k + 1} 1 {2 * r} 1.0 {x} {y} 0\n' for k, (x, y, r) in enumerate(grains))
+    f.write(f"disks\n\n{n} atoms\n1 atom types\n0 {cell['L']} xlo xhi\n0 {cell['H']} ylo yhi\n-0.5 0.5 zlo zhi\n"
+            f"{cell['xy']} 0 0 xy xz yz\n\nAtoms # sphere\n\n")
+    f.writelines(f'{k + 1} 1 {2 * r} 1.0 {x} {y} 0\n' for k, (x, y, r, *_) in enumerate(cell['disks']))
+    f.write('\nVelocities\n\n')
+    f.writelines(f'{k + 1} {vx} {vy} 0 0 0 {wz}\n' for k, (*_, vx, vy, wz) in enumerate(cell['disks']))
     data = f.name
 lmp = lammps(cmdargs=['-log', 'none', '-screen', 'none', '-nocite'])
-# the height rule dH/dt = (P_yy - P) L / gp, as a relative rate: (1/H) dH/dt = gain (P_yy - P), gain = L / (gp H)
+# our height rule dH/dt = (P_yy - P) L / gp as a relative rate: (1/H) dH/dt = k (P_yy - P), k = L / (gp H)
+gain = cell['L'] / (GP * cell['H'])
 for line in f"""units lj
 dimension 2
 atom_style sphere
@@ -37,22 +40,21 @@ pair_style granular
 pair_coeff * * hooke {KN} {RESTITUTION} tangential linear_history {KT_OVER_KN * KN} 0.0 {MU} damping coeff_restitution
 neighbor 0.2 bin
 neigh_modify delay 0 every 1 check yes
-velocity all ramp vx 0 {SHEAR_RATE * side} y 0 {side} sum no units box
 fix integrate all nve/sphere disc
 fix plane all enforce2d
-fix shear all deform/pressure 1 y pressure 1.0 {1.0 / GP} xy erate {SHEAR_RATE} max/rate 0.1 remap v flip yes
+fix shear all deform/pressure 1 y pressure 1.0 {gain} xy erate {SHEAR_RATE} max/rate 0.1 remap v flip yes
 compute contacts all contact/atom
 compute total all reduce sum c_contacts
 timestep {time_step()}
 thermo_style custom step c_total ly pyy
 thermo 0
-run {warmup}""".splitlines():
+run 1000""".splitlines():
     lmp.command(line)
 os.unlink(data)
-t0 = time.perf_counter()
+t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 lmp.command(f'run {steps}')
-wall = time.perf_counter() - t0
+cpu, wall = time.process_time() - t0, time.perf_counter() - w0
 contacts = lmp.extract_compute('total', 0, 0) / 2
-height = lmp.extract_box()[1][1] - lmp.extract_box()[0][1]
-print(f'RESULT engine=lammps n={n} threads=1 disk_steps_per_s={n * steps / wall:.0f} contacts_per_disk={contacts / n:.2f} '
-      f'height={height:.2f} pyy={lmp.extract_compute("thermo_press", 0, 1)[1]:.3f}')
+box_lo, box_hi = lmp.extract_box()[0], lmp.extract_box()[1]
+print(f'RESULT engine=lammps n={n} threads=1 disk_steps_per_s={n * steps / cpu:.0f} disk_steps_per_wall_s={n * steps / wall:.0f} contacts_per_disk={contacts / n:.2f} '
+      f'height={box_hi[1] - box_lo[1]:.2f} syy={lmp.get_thermo("pyy"):.3f}')

@@ -1,9 +1,10 @@
-"""Throughput of our plane shear cell against LAMMPS on the same cohesionless 2D cell, one core each.
+"""Throughput of our plane shear cell against LAMMPS on the same steady cohesionless 2D cell, one core each.
 
-Runs bench/shear_throughput.py (YADE, our plugin) and bench/lammps_shear.py (LAMMPS wheel) in turn,
-YADE LAMMPS YADE LAMMPS ..., so that machine noise hits both alike, and prints the disk-steps per
-second of each run, the medians and their ratio per n, and writes them to a CSV.
-Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 3000] [--csv results/vs_lammps.csv]
+Runs bench/shear_throughput.py (YADE with our plugin: the lean 2D path, then YADE's stock engines) and
+bench/lammps_shear.py (LAMMPS wheel) in turn, lean stock LAMMPS lean stock LAMMPS ..., so that machine
+noise hits all alike; each starts from the same steady cell (bench/prepare_cell.py) and is timed in CPU
+seconds of its process. Prints every run, the medians and the ratios per n, and writes them to a CSV.
+Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--csv results/vs_lammps.csv]
 """
 import argparse
 import csv
@@ -16,16 +17,20 @@ REPO = Path(__file__).resolve().parents[1]
 VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flows' / 'bench-venv'))
 
 
-def run(engine, n, steps, warmup):
+ENGINES = ('yade', 'yade-stock', 'lammps')
+
+
+def run(engine, n, steps):
     env = {**os.environ, 'OMP_NUM_THREADS': '1'}
-    if engine == 'yade':
-        cmd = [str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/shear_throughput.py']
+    if engine.startswith('yade'):
+        cmd = [str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/shear_throughput.py', str(n), str(steps)]
+        cmd += ['stock'] if engine == 'yade-stock' else []
     else:
         if not (VENV / 'bin' / 'python').exists():
             raise SystemExit(f'no LAMMPS wheel in {VENV}: run make bench-deps')
         env['LD_LIBRARY_PATH'] = f"{VENV / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"  # MPICH of the wheel
-        cmd = [str(VENV / 'bin' / 'python'), 'bench/lammps_shear.py']
-    out = subprocess.run(cmd + [str(n), str(steps), str(warmup)], cwd=REPO, env=env, capture_output=True, text=True)
+        cmd = [str(VENV / 'bin' / 'python'), 'bench/lammps_shear.py', str(n), str(steps)]
+    out = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
     lines = [l for l in out.stdout.splitlines() if l.startswith('RESULT')]
     if out.returncode or not lines:
         raise SystemExit(f'{engine} n={n} failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}')
@@ -36,22 +41,23 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--n', type=int, nargs='+', default=[1000, 4000])
     ap.add_argument('--repeats', type=int, default=3)
-    ap.add_argument('--steps', type=int, default=3000)
-    ap.add_argument('--warmup', type=int, default=20000)
+    ap.add_argument('--steps', type=int, default=5000)
     ap.add_argument('--csv', default=None)
     a = ap.parse_args()
     rows = []
     for n in a.n:
         for rep in range(a.repeats):
-            for engine in ('yade', 'lammps'):
-                r = run(engine, n, a.steps, a.warmup)
+            for engine in ENGINES:
+                r = run(engine, n, a.steps)
                 rows.append({**r, 'n': n, 'repeat': rep})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
-    print('\nn      YADE (ours) disk-steps/s   LAMMPS disk-steps/s   ours / LAMMPS')
+    print('\nmedian disk-steps per CPU second')
+    print('n      ours (lean)   YADE stock engines   LAMMPS   lean / LAMMPS   lean / stock')
     for n in a.n:
         med = {e: statistics.median(float(r['disk_steps_per_s']) for r in rows if r['n'] == n and r['engine'] == e)
-               for e in ('yade', 'lammps')}
-        print(f"{n:<6} {med['yade']:>24.3g} {med['lammps']:>21.3g} {med['yade'] / med['lammps']:>15.2f}")
+               for e in ENGINES}
+        print(f"{n:<6} {med['yade']:>11.3g} {med['yade-stock']:>20.3g} {med['lammps']:>8.3g} "
+              f"{med['yade'] / med['lammps']:>15.2f} {med['yade'] / med['yade-stock']:>14.2f}")
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(a.csv).with_suffix('.tmp')

@@ -26,31 +26,34 @@ void CohesiveTensileMat::validate() const
 	require(density > 0 && std::isfinite(density), "density", density, "finite and > 0");
 }
 
-namespace {
-	// Mass of a body for the reduced mass; a non-dynamic body counts as infinite.
-	double massForCollision(Body::id_t id, Scene* scene)
-	{
-		const shared_ptr<Body>& b = Body::byId(id, scene);
-		return b->isDynamic() ? double(b->state->mass) : INFINITY;
-	}
+double massForCollision(Body::id_t id, Scene* scene)
+{
+	const shared_ptr<Body>& b = Body::byId(id, scene);
+	return b->isDynamic() ? double(b->state->mass) : INFINITY;
+}
+
+shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)
+{
+	auto phys           = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
+	phys->kn            = (&a == &b) ? a.kn : 2 * a.kn * b.kn / (a.kn + b.kn);
+	phys->ks            = math::min(a.ktOverKn, b.ktOverKn) * phys->kn;
+	phys->frictionCoeff = math::min(a.frictionCoeff, b.frictionCoeff);
+	phys->pullOff       = math::min(a.pullOff, b.pullOff);
+	const double mstar  = cohesive_tensile::reduced_mass(m1, m2);
+	// Two fixed bodies never move relative to each other: no damping is needed (and m* is undefined).
+	phys->zeta = std::isnan(mstar) ? 0.0 : cohesive_tensile::damping_from_restitution(math::min(a.restitution, b.restitution), phys->kn, mstar);
+	return phys;
 }
 
 void Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys::go(
         const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I)
 {
 	if (I->phys) return;
-	const auto* a = static_cast<const CohesiveTensileMat*>(m1.get());
-	const auto* b = static_cast<const CohesiveTensileMat*>(m2.get());
-	auto        phys = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
-
-	phys->kn            = (a == b) ? a->kn : 2 * a->kn * b->kn / (a->kn + b->kn);
-	phys->ks            = math::min(a->ktOverKn, b->ktOverKn) * phys->kn;
-	phys->frictionCoeff = math::min(a->frictionCoeff, b->frictionCoeff);
-	phys->pullOff       = math::min(a->pullOff, b->pullOff);
-	const double mstar  = cohesive_tensile::reduced_mass(massForCollision(I->getId1(), scene), massForCollision(I->getId2(), scene));
-	// Two fixed bodies never move relative to each other: no damping is needed (and m* is undefined).
-	phys->zeta = std::isnan(mstar) ? 0.0 : cohesive_tensile::damping_from_restitution(math::min(a->restitution, b->restitution), phys->kn, mstar);
-	I->phys    = phys;
+	I->phys = CohesiveTensilePhys::between(
+	        static_cast<const CohesiveTensileMat&>(*m1),
+	        static_cast<const CohesiveTensileMat&>(*m2),
+	        massForCollision(I->getId1(), scene),
+	        massForCollision(I->getId2(), scene));
 }
 
 bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)

@@ -40,6 +40,8 @@ class CohesiveTensilePhys : public NormShearPhys {
 public:
 	virtual ~CohesiveTensilePhys() = default;
 	Real getKt() const { return ks; }
+	// The physics of a pair of these materials, masses m1 and m2 (INFINITY for a fixed body).
+	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(CohesiveTensilePhys, NormShearPhys,
 		"Physics of one contact of :yref:`CohesiveTensileMat` grains. ``kn`` and ``ks`` (= ``kt``) are the stiffnesses; "
@@ -91,5 +93,8 @@ public:
 	// clang-format on
 };
 REGISTER_SERIALIZABLE(Law2_ScGeom_CohesiveTensilePhys_Basic);
+
+// Mass of a body for the reduced mass of a contact; a non-dynamic body counts as infinite.
+double massForCollision(Body::id_t id, Scene* scene);
 
 } // namespace yade

@@ -1,4 +1,5 @@
 #include "PlaneShearController.hpp"
+#include "DiskContactLoop.hpp"
 #include "plane_shear_kernel.h"
 #include "require_range.h"
 
@@ -31,6 +32,15 @@ void PlaneShearController::measureStress()
 	const Matrix3r& hs   = cell.hSize;
 	const Real      area = hs(0, 0) * hs(1, 1) - hs(0, 1) * hs(1, 0); // the cell's area in the xy plane
 	Matrix3r        c    = Matrix3r::Zero();
+	const DiskContactLoop* loop = nullptr; // it sums the contact stress of this step already
+	for (const auto& e : scene->engines)
+		if (!loop) loop = dynamic_cast<const DiskContactLoop*>(e.get());
+	if (loop && loop->stressIter == scene->iter) { // summed by the contact loop this step
+		contactStress = loop->contactStressSum / area;
+		kineticStress = loop->kineticStressSum / area;
+		stress        = contactStress + kineticStress;
+		return;
+	}
 	for (const auto& I : *scene->interactions) {
 		if (!I->isReal()) continue;
 		const auto*    phys = static_cast<const NormShearPhys*>(I->phys.get());
@@ -41,23 +51,20 @@ void PlaneShearController::measureStress()
 	// kinetic part relative to the mean flow about the centre of mass: v' = v - v_cm - velGrad (x - x_cm).
 	// Relative to velGrad x alone, a drift of the centre of mass (the height rule's velocity kicks do not
 	// conserve momentum) shows up as a uniform velocity offset and biases sigma_xx and sigma_xy.
+	// One pass (the bodies are far apart in memory): with u = v - velGrad x, v' = u - u_cm and
+	// sum m v' v'^T = sum m u u^T - M u_cm u_cm^T.
 	Real     mass = 0;
-	Vector3r momentum = Vector3r::Zero(), moment = Vector3r::Zero();
+	Vector3r mu   = Vector3r::Zero();
+	Matrix3r muu  = Matrix3r::Zero();
 	for (const auto& b : *scene->bodies) {
 		if (!b || !b->isDynamic()) continue;
-		mass += b->state->mass;
-		momentum += b->state->mass * b->state->vel;
-		moment += b->state->mass * b->state->pos;
+		const State&   s = *b->state;
+		const Vector3r u = s.vel - cell.velGrad * s.pos;
+		mass += s.mass;
+		mu += s.mass * u;
+		muu += s.mass * u * u.transpose();
 	}
-	Matrix3r k = Matrix3r::Zero();
-	if (mass > 0) {
-		const Vector3r vCm = momentum / mass, xCm = moment / mass;
-		for (const auto& b : *scene->bodies) {
-			if (!b || !b->isDynamic()) continue;
-			const Vector3r v = b->state->vel - vCm - cell.velGrad * (b->state->pos - xCm);
-			k += b->state->mass * v * v.transpose();
-		}
-	}
+	const Matrix3r k = mass > 0 ? Matrix3r(muu - mu * mu.transpose() / mass) : Matrix3r::Zero();
 	contactStress = c / area;
 	kineticStress = k / area;
 	stress        = contactStress + kineticStress;

@@ -1,25 +1,48 @@
-"""The engine loop every scene of this project shares, and the time step that resolves a contact."""
+"""The engine loop every scene of this project shares, and the time step that resolves a contact.
+
+Two equivalent paths (tested step by step against each other, tests/test_lean_path.py):
+- lean (default): DiskContactLoop (geometry, physics and law of disk contacts in one pass, summing the
+  contact stress on the way) and DiskNewtonIntegrator (leapfrog of x, y and the spin about z);
+- stock: YADE's InteractionLoop with Ig2/Ip2/Law2 functors and NewtonIntegrator.
+"""
 import math
 
 from yade.minieigenHP import Vector3
-from yade.wrapper import (Bo1_Sphere_Aabb, ForceResetter, Ig2_Sphere_Sphere_ScGeom, InsertionSortCollider,
-                          InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys,
+from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
+                          InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys,
                           Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator)
 
 
-def contact_loop(label='contacts'):
+def contact_loop(label='contacts', lean=True, extrapolate_rate=False):
+    if lean:
+        return DiskContactLoop(extrapolateRate=extrapolate_rate, label=label)
     return InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
                            [Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys()],
-                           [Law2_ScGeom_CohesiveTensilePhys_Basic()], label=label)
+                           [Law2_ScGeom_CohesiveTensilePhys_Basic(extrapolateRate=extrapolate_rate)], label=label)
 
 
-def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=()):
+def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False):
     """ForceResetter, collider, contact loop, any extra engines (before integration), Newton without damping."""
+    newton = DiskNewtonIntegrator if lean else NewtonIntegrator
     return [ForceResetter(),
             InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, label='collider'),
-            contact_loop(),
+            contact_loop(lean=lean, extrapolate_rate=extrapolate_rate),
             *extra,
-            NewtonIntegrator(damping=0, gravity=Vector3(*gravity), label='newton')]
+            newton(damping=0, gravity=Vector3(*gravity), label='newton')]
+
+
+def lean_engines(engines):
+    """A loaded scene's engine list (e.g. a state saved before the lean path) with YADE's contact loop
+    and integrator replaced by their lean 2D equivalents; the other engines and all labels are kept."""
+    out = []
+    for e in engines:
+        if isinstance(e, InteractionLoop):
+            law = e.lawDispatcher.functors[0]
+            e = DiskContactLoop(extrapolateRate=law.extrapolateRate, label=e.label)
+        elif type(e) is NewtonIntegrator:
+            e = DiskNewtonIntegrator(damping=e.damping, gravity=e.gravity, prevVelGrad=e.prevVelGrad, label=e.label)
+        out.append(e)
+    return out
 
 
 def collision_time(kn, restitution, reduced_mass):

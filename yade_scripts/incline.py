@@ -74,7 +74,7 @@ def gravity(theta_deg):
 
 
 layers = int(math.ceil(1.5 * p['H'])) + 5
-O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)])
+O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)], lean=p['engines'] == 'lean')
 newton = O.engines[-1]
 O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
 recorder = InclineRecorder(O.engines[-2], L)

@@ -19,6 +19,7 @@ PARAMETERS = {
     'protocol': ('steady', lambda v: v in ('steady', 'ramp'), "'steady' or 'ramp'"),
     'ramp_rate': (0.02, lambda v: 0 < v <= 1, 'in (0, 1] degrees per unit time (ramp: the slope decreases)'),
     'ramp_window': (1.0, lambda v: 0 < v <= 45, 'in (0, 45] degrees (ramp: profiles averaged over each such span of slope)'),
+    'engines': ('lean', lambda v: v in ('lean', 'stock'), "'lean' (the plugin's 2D contact loop and integrator) or 'stock' (YADE's)"),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/incline/<name>)'),
 }
 

@@ -19,7 +19,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
 from analysis.steady import friction_from_stress, steady_window, summarize, target_reached
-from contact_engines import cohesive_engines, collision_time
+from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
 from scene_params import read_params
@@ -88,6 +88,8 @@ def start_shear(ctrl, rate, added_rate):
 
 if state_file.exists():  # --- continue an unfinished run ------------------------------------------
     O.load(str(state_file))
+    if p['engines'] == 'lean':
+        O.engines = lean_engines(O.engines)  # a state saved before the lean path
     rows = []
     if series_file.exists():
         data = read_csv(series_file)
@@ -104,6 +106,8 @@ elif p['start_from']:  # --- a warm start from another run's state: new eta and 
     source = json.loads((Path(p['start_from']) / 'params.json').read_text())  # checked by shear_params.check
     atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
     O.load(str(Path(p['start_from']) / 'state.yade.gz'))
+    if p['engines'] == 'lean':
+        O.engines = lean_engines(O.engines)
     ctrl = controller()
     set_cohesion(p['eta'] * P * d)
     rate = p['I'] * math.sqrt(P / m)
@@ -128,7 +132,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     smallest = min(b.state.mass for b in O.bodies)
     O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
     ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
-    O.engines = cohesive_engines(extra=[ctrl])
+    O.engines = cohesive_engines(extra=[ctrl], lean=p['engines'] == 'lean')
 
     # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
     t_unit = math.sqrt(m / P)

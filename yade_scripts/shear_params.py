@@ -23,6 +23,7 @@ PARAMETERS = {
     'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0'),
     'aspect': (1.0, lambda v: 0.1 <= v <= 10, 'in [0.1, 10] (L/H)'),
     'start_from': ('', lambda v: isinstance(v, str), 'a run directory ("" = a fresh packing): warm start from its state'),
+    'engines': ('lean', lambda v: v in ('lean', 'stock'), "'lean' (the plugin's 2D contact loop and integrator) or 'stock' (YADE's)"),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/shear/<name>)'),
 }
 

@@ -29,7 +29,7 @@ for c1, c2 in ((bulk1, bulk1 + branch), (edge1, edge2)):
     O.bodies[a].state.vel = Vector3(rate * c1[1], 0, 0) + w1
     O.bodies[b].state.vel = Vector3(rate * (c1 + branch)[1], 0, 0) + w2
     ids.append((a, b))
-engines = cohesive_engines()
+engines = cohesive_engines(lean=p["homoDeform"] <= 1)  # the lean integrator knows homoDeform 1 only (our scenes)
 O.engines = engines
 engines[-1].prevVelGrad = O.cell.velGrad  # the velocities above already hold the mean flow
 O.cell.homoDeform = p['homoDeform']

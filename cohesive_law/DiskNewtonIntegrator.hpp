@@ -1,0 +1,24 @@
+// The lean 2D path of the integrator: YADE's leapfrog (NewtonIntegrator) restricted to what a scene of
+// disks in the xy plane needs: x, y and the spin about z; no damping, clumps or energy tracking.
+// It is a NewtonIntegrator, so the collider finds it and its Verlet bookkeeping is unchanged.
+#pragma once
+
+#include <pkg/dem/NewtonIntegrator.hpp>
+
+namespace yade {
+
+class DiskNewtonIntegrator : public NewtonIntegrator {
+public:
+	void action() override;
+	// clang-format off
+	YADE_CLASS_BASE_DOC(DiskNewtonIntegrator, NewtonIntegrator,
+		"NewtonIntegrator for 2D disks: the same leapfrog steps as NewtonIntegrator (velocity kick of a changing "
+		"``Cell.velGrad`` with ``homoDeform = 1``, gravity, spin of the mean flow) for bodies whose blocked DOFs are "
+		"'zXY' (free disks) or all (fixed bodies), tested step by step against it. Refuses damping, clumps, energy "
+		"tracking and a deforming cell with homoDeform > 1 with an error, rather than integrating them wrongly."
+	);
+	// clang-format on
+};
+REGISTER_SERIALIZABLE(DiskNewtonIntegrator);
+
+} // namespace yade

@@ -1,0 +1,33 @@
+# What the lean 2D path refuses, each with the message it raises: a sphere free to move in z, a body
+# off the plane z = 0, numerical damping. Prints RESULT {case: message or None}.
+import json
+
+from yade import O
+from yade.minieigenHP import Vector3
+from yade.wrapper import CohesiveTensileMat
+
+from contact_engines import cohesive_engines
+from disks import disk
+
+
+def attempt(case):
+    O.reset()
+    mat = O.materials.append(CohesiveTensileMat())
+    a, b = disk((0, 0), 0.5, mat), disk((0.99, 0), 0.5, mat)
+    if case == 'free_in_z':
+        b.state.blockedDOFs = ''
+    if case == 'off_plane':
+        b.state.pos = Vector3(0.99, 0, 0.1)
+    O.bodies.append([a, b])
+    O.engines = cohesive_engines()
+    if case == 'damping':
+        O.engines[-1].damping = 0.2
+    O.dt = 1e-4
+    try:
+        O.run(5, True)
+    except RuntimeError as err:
+        return str(err)
+    return None
+
+
+print('RESULT ' + json.dumps({c: attempt(c) for c in ('free_in_z', 'off_plane', 'damping', 'disks')}))

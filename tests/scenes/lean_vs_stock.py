@@ -1,0 +1,62 @@
+# The same dense packing run on the lean 2D path and on YADE's stock engines, from the same state.
+# Cases: 'shear' (Lees-Edwards cell, pressure-controlled height, cohesion), 'incline' (gravity at an
+# angle, a row of fixed base grains, cohesion). Prints RESULT with the largest differences after `steps`.
+import json
+import math
+import random
+import sys
+
+from yade import O
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat, PlaneShearController
+
+from contact_engines import cohesive_engines, collision_time
+from disks import disk
+
+p = json.loads(sys.argv[1])
+n, steps, case = p.get('n', 225), p.get('steps', 2000), p['case']
+KN = 1e4
+
+
+def build(lean):
+    O.reset()
+    rng = random.Random(3)
+    side = int(math.ceil(math.sqrt(n)))
+    spacing = 0.98
+    O.periodic = True
+    mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=p.get('pullOff', 0.0)))
+    extra, gravity = [], (0, 0, 0)
+    if case == 'shear':
+        O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
+        O.cell.homoDeform = 1
+        extra = [PlaneShearController(pressure=1.0, gp=100.0, shearRate=0.05, label='ctrl')]
+        y0 = 0.5 * spacing
+    else:  # a fixed base row at y = 0, disks above, gravity 30 degrees from the normal
+        O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, 4 * side * spacing, 0, 0, 0, 3)
+        O.bodies.append([disk(((k + 0.5) * spacing, 0), 0.5, mat, fixed=True) for k in range(side)])
+        gravity = (KN * 1e-4 * math.sin(math.radians(30)), -KN * 1e-4 * math.cos(math.radians(30)), 0)
+        y0 = 1.0
+    O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, y0 + (k // side) * spacing),
+                          0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+    for b in O.bodies:
+        if b.dynamic:
+            b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
+            b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
+    O.engines = cohesive_engines(gravity=gravity, extra=extra, lean=lean)
+    O.dt = collision_time(KN, 0.1, 0.32) / 50
+    if case == 'shear':
+        O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
+    O.run(steps, True)
+    stress = O.engines[3].stress if case == 'shear' else Matrix3.Zero
+    return ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
+            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1])
+
+
+stock, lean = build(False), build(True)
+dpos = max((a[0] - b[0]).norm() for a, b in zip(stock[0], lean[0]))
+dvel = max((a[1] - b[1]).norm() for a, b in zip(stock[0], lean[0]))
+dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))
+vmax = max(a[1].norm() for a in stock[0])
+print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax': vmax,
+                              'dstress': (stock[1] - lean[1]).maxAbsCoeff(), 'stress_yy': stock[1][1, 1],
+                              'contacts': [stock[2], lean[2]], 'height': [stock[3], lean[3]]}))

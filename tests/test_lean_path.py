@@ -1,0 +1,31 @@
+"""The lean 2D path (DiskContactLoop, DiskNewtonIntegrator) against YADE's stock engines.
+
+Both paths compute the same thing with the floating-point operations in another order, so from the same
+state they must stay together to round-off: measured 4e-10 in velocity and 1e-11 in position after
+2000 steps of a dense cohesive sheared cell (vmax 1.7). The bounds below leave a factor of 100 to 1000
+for another compiler or machine, and are still 7 orders of magnitude below any physical difference.
+"""
+import pytest
+
+STEPS = 2000
+
+
+@pytest.mark.parametrize('case', ['shear', 'incline'])
+def test_lean_path_follows_stock_engines_step_by_step(scene, case):
+    r = scene('lean_vs_stock.py', {'case': case, 'pullOff': 10, 'steps': STEPS})
+    print(r)
+    assert r['contacts'][0] == r['contacts'][1] > 100
+    assert r['dpos'] < 1e-8
+    assert r['dvel'] < 1e-7 * r['vmax']
+    assert r['dspin'] < 1e-6
+    assert r['height'][0] == pytest.approx(r['height'][1], rel=1e-10)
+    if case == 'shear':  # the controller's stress, summed by the contact loop on the lean path
+        assert r['dstress'] < 1e-8 * r['stress_yy']
+
+
+def test_lean_path_refuses_what_it_does_not_integrate(scene):
+    r = scene('lean_refuses.py', {})
+    assert "blockedDOFs 'zXY'" in r['free_in_z']
+    assert 'out of the plane z = 0' in r['off_plane']
+    assert 'damping must be 0' in r['damping']
+    assert r['disks'] is None
