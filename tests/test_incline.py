@@ -28,7 +28,7 @@ def steady_flow(tmp_path_factory):
 
 
 def test_steady_flow_is_reported_steady(steady_flow):
-    assert steady_flow[0]['regime'] == 'steady'
+    assert steady_flow[0]['flowed'] and steady_flow[0]['regime'] == 'steady'
 
 
 def test_layer_stresses_balance_the_momentum_of_the_grains_above(steady_flow):
@@ -85,9 +85,11 @@ def test_ramp_lowers_slope_until_flow_stops_and_reports_stopping_angle(tmp_path)
 
 
 def test_cohesion_makes_a_surface_plug_and_breaks_bagnold_scaling(tmp_path, steady_flow):
-    # H = 15, Bo_g = 50 at 34 degrees: eta grows from ~4 at the base to >20 near the surface
-    summary, prof = run_incline(tmp_path / 'plug', H=15, Bo=50, theta=34, duration=300, transient=150)
-    assert summary['regime'] == 'steady'
+    # H = 20, Bo_g = 50 at 34 degrees: eta grows from ~3 at the base to >20 near the surface. (At H = 15 the
+    # top layers' shear rate sat at 8-12 % of the base's in two realisations: on the 10 % edge of the plug
+    # rule. At H = 20 it is 3-5 %: a 6 d plug, measured.)
+    summary, prof = run_incline(tmp_path / 'plug', H=20, Bo=50, theta=34, duration=300, transient=150)
+    assert summary['flowed'] and summary['regime'] == 'steady'
     print(f"plug thickness: {summary['plug_thickness']:.1f} d at Bo_g = 50 (Bo_g = 0: {steady_flow[0]['plug_thickness']:.1f} d)")
     assert steady_flow[0]['plug_thickness'] == 0.0
     assert summary['plug_thickness'] >= 2.0

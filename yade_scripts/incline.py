@@ -165,8 +165,9 @@ summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O
            # on its tangential springs at Bo 200, 38 degrees, U within +-0.1 and decaying)
            'max_velocity_after_transient': stop_rule.u_max,
            'flowed': stop_rule.u_max > FLOW_VELOCITY * math.sqrt(g * d)}
-if not summary['flowed']:
+if not summary['flowed']:  # at rest or creeping (a rocking block is neither at rest nor flowing): stopped
     summary['stopping_angle'] = None
+    summary['regime'] = 'stopped'
 if p['protocol'] == 'ramp':
     close_ramp_window(theta)
     if ramp_rows:
