@@ -10,9 +10,12 @@ import pytest
 STEPS = 2000
 
 
+@pytest.mark.parametrize('convert', [False, True], ids=['fresh', 'converted_after_reload'])
 @pytest.mark.parametrize('case', ['shear', 'incline'])
-def test_lean_path_follows_stock_engines_step_by_step(scene, case):
-    r = scene('lean_vs_stock.py', {'case': case, 'pullOff': 10, 'steps': STEPS})
+def test_lean_path_follows_stock_engines_step_by_step(scene, case, convert):
+    # converted: a saved state's collider keeps the integrator it asks for displacements; left pointing at the
+    # replaced stock one, it never ran again and the contacts faded (measured: 268 left of 997 in 5000 steps)
+    r = scene('lean_vs_stock.py', {'case': case, 'pullOff': 10, 'steps': STEPS, 'convert': convert})
     print(r)
     assert r['contacts'][0] == r['contacts'][1] > 100
     assert r['dpos'] < 1e-8

@@ -34,14 +34,18 @@ def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=Tru
 def lean_engines(engines):
     """A loaded scene's engine list (e.g. a state saved before the lean path) with YADE's contact loop
     and integrator replaced by their lean 2D equivalents; the other engines and all labels are kept."""
-    out = []
+    out, newton = [], None
     for e in engines:
         if isinstance(e, InteractionLoop):
             law = e.lawDispatcher.functors[0]
             e = DiskContactLoop(extrapolateRate=law.extrapolateRate, label=e.label)
         elif type(e) is NewtonIntegrator:
-            e = DiskNewtonIntegrator(damping=e.damping, gravity=e.gravity, prevVelGrad=e.prevVelGrad, label=e.label)
+            e = newton = DiskNewtonIntegrator(damping=e.damping, gravity=e.gravity, prevVelGrad=e.prevVelGrad, label=e.label)
         out.append(e)
+    if newton is not None:
+        for e in out:  # the collider keeps (and saves) the integrator it asks for displacements: the new one
+            if isinstance(e, InsertionSortCollider):
+                e.newton = newton
     return out
 
 

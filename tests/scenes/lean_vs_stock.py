@@ -1,6 +1,8 @@
 # The same dense packing run on the lean 2D path and on YADE's stock engines, from the same state.
 # Cases: 'shear' (Lees-Edwards cell, pressure-controlled height, cohesion), 'incline' (gravity at an
-# angle, a row of fixed base grains, cohesion). Prints RESULT with the largest differences after `steps`.
+# angle, a row of fixed base grains, cohesion). With convert: both start on the stock engines, the state
+# is saved and reloaded, and one goes on with contact_engines.lean_engines (as a warm start from a
+# state saved before the lean path). Prints RESULT with the largest differences after `steps`.
 import json
 import math
 import random
@@ -10,7 +12,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
-from contact_engines import cohesive_engines, collision_time
+from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
 
 p = json.loads(sys.argv[1])
@@ -42,10 +44,17 @@ def build(lean):
         if b.dynamic:
             b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
             b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
-    O.engines = cohesive_engines(gravity=gravity, extra=extra, lean=lean)
+    convert = p.get('convert', False)
+    O.engines = cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert)
     O.dt = collision_time(KN, 0.1, 0.32) / 50
     if case == 'shear':
         O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
+    if convert:
+        O.run(200, True)
+        O.saveTmp('before')
+        O.loadTmp('before')
+        if lean:
+            O.engines = lean_engines(O.engines)
     O.run(steps, True)
     stress = O.engines[3].stress if case == 'shear' else Matrix3.Zero
     return ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
