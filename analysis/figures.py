@@ -124,29 +124,31 @@ def surface_of(prof):
 
 
 def incline_layers(incline):
-    """Bulk layers of every flowing incline profile: arrays I, eta, mu* (= tau/P, tan theta when steady)."""
-    I, eta, mu = [], [], []
+    """Bulk layers of every flowing incline profile: arrays I, eta, mu* (= tau/P, tan theta when steady), kappa."""
+    I, eta, mu, kappa = [], [], [], []
     for s, profs in incline:
         for prof in profs.values():
             mask = bulk_mask(prof['y'], surface_of(prof)) & (prof['I'] > 1e-3)
             I.extend(prof['I'][mask])
             eta.extend(prof['eta'][mask])
             mu.extend(prof['mu_star'][mask])
-    return np.array(I), np.array(eta), np.array(mu)
+            kappa.extend([s['params']['kappa']] * int(np.count_nonzero(mask)))
+    return np.array(I), np.array(eta), np.array(mu), np.array(kappa)
 
 
 def fig2cf(table, incline, out_dir):
     fig, axes = plt.subplots(1, len(FIG2CF_I), figsize=(3.2 * len(FIG2CF_I), 3.4), sharey=True)
     eta = np.array(list(table), dtype=float)
-    layer_I, layer_eta, layer_mu = incline_layers(incline)
+    layer_I, layer_eta, layer_mu, layer_kappa = incline_layers(incline)
     for ax, I in zip(axes, FIG2CF_I):
         law = np.array([table[e]['mu_s'] + table[e]['b'] * I for e in table])
         # errors of mu_s and b combined as if independent (they are anti-correlated: an overestimate)
         err = np.array([np.hypot(table[e]['mu_s_err'], I * table[e]['b_err']) for e in table])
         ax.errorbar(eta, law, yerr=err, fmt='s-', capsize=2, label='plane shear law')
-        near = np.abs(layer_I / I - 1) < I_BAND
-        if np.any(near):
-            ax.plot(layer_eta[near], layer_mu[near], '.', alpha=0.5, label='incline layers')
+        for marker, kappa in zip('.x+', sorted(set(layer_kappa))):
+            near = (np.abs(layer_I / I - 1) < I_BAND) & (layer_kappa == kappa)
+            if np.any(near):
+                ax.plot(layer_eta[near], layer_mu[near], marker, alpha=0.5, label=f'incline layers, κ = {kappa:g}')
         ax.set_title(f'I = {I:g} (incline: ±{I_BAND:.0%})', fontsize=9)
         ax.set_xlabel('cohesion number η')
     axes[0].set_ylabel('effective friction μ*')
@@ -154,19 +156,25 @@ def fig2cf(table, incline, out_dir):
     return save(fig, out_dir, 'fig2cf_mu_of_eta')
 
 
-def fig3(incline, out_dir, max_slopes=4):
+def fig3(incline, out_dir, ramp_slopes=2):
+    """Steady runs (solid) and, for each ramp, `ramp_slopes` of its windows spread over the ramp (broken)."""
     fig, (ax_v, ax_i) = plt.subplots(1, 2, figsize=(9, 4.2))
     bonds = sorted({s['params']['Bo'] for s, _ in incline})
     col = colours(bonds)
     styles = ['-', '--', ':', '-.']
     kappas = {s['params']['kappa'] for s, _ in incline}  # named in the legend when runs differ in stiffness
-    for s, profs in incline:
+    for s, profs in sorted(incline, key=lambda t: (t[0]['params']['Bo'], t[0]['params']['protocol'] == 'ramp')):
         flowing = [(th, p) for th, p in sorted(profs.items(), reverse=True) if np.nanmax(np.abs(p['v'])) > 1e-2]
-        for k, (th, prof) in enumerate(flowing[::max(1, len(flowing) // max_slopes)][:max_slopes]):
+        ramp = s['params']['protocol'] == 'ramp'
+        if ramp:  # the first and the last flowing windows (and between, if asked)
+            flowing = [flowing[int(round(j))] for j in np.linspace(0, len(flowing) - 1, ramp_slopes)] if flowing else []
+        for k, (th, prof) in enumerate(flowing):
             inside = prof['y'] < surface_of(prof)
-            label = f"Bo = {s['params']['Bo']:g}, θ = {th:g}°" + (f", κ = {s['params']['kappa']:g}" if len(kappas) > 1 else '')
-            ax_v.plot(prof['v'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']], label=label)
-            ax_i.plot(prof['I'][inside], prof['y'][inside], styles[k % 4], color=col[s['params']['Bo']])
+            label = (f"Bo = {s['params']['Bo']:g}, θ = {th:g}°" + (' (ramp)' if ramp else '')
+                     + (f", κ = {s['params']['kappa']:g}" if len(kappas) > 1 else ''))
+            style = styles[1 + k % 3] if ramp else styles[0]
+            ax_v.plot(prof['v'][inside], prof['y'][inside], style, color=col[s['params']['Bo']], label=label)
+            ax_i.plot(prof['I'][inside], prof['y'][inside], style, color=col[s['params']['Bo']])
     ax_v.set_xlabel('velocity v(y) / √(g d)')
     ax_i.set_xlabel('inertial number I(y)')
     for ax in (ax_v, ax_i):
