@@ -107,13 +107,14 @@ opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
 SHEAR_DIR := $(RESULTS)/shear_n$(N)_strain$(STRAIN)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
 SHEAR_RUNS := $(foreach e,$(ETA),$(foreach i,$(I),$(SHEAR_DIR)/I$(i)_eta$(e)/summary.json))
 
-# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes that
-# flow at H = 30: Bo 50 at 30 deg and Bo 100 at 34 deg accelerate with mu* 0.50 and 0.62, Bo 200 at 38 is steady)
-INCLINE ?= 0:21 50:27 100:32 200:38
-RAMP ?= 0:22 50:28 100:32 200:38
+# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes measured
+# steady at H = 30: Bo 0, 50, 100 at 21, 27, 32 deg (kappa 1e3), Bo 200 at 32 deg (kappa 1e4; it accelerates
+# at 34-40 deg). kappa = kn/P_base = 1e4 as the shear cell's kn/P; at 1e3 a Bo 200 layer deposits as a static block.
+INCLINE ?= 0:21 50:27 100:32 200:32
+RAMP ?= 0:22 50:28 100:32 200:39
 H ?= 30
 LENGTH ?= 40
-KAPPA_INCLINE ?= 1e3
+KAPPA_INCLINE ?= 1e4
 DURATION ?= 600
 TRANSIENT_TIME ?= 300
 RAMP_RATE ?= 0.02
@@ -179,7 +180,7 @@ campaign: report
 
 # everything end to end in a few minutes (what `make test` exercises)
 QUICK := N=200 ETA="0 30" I="0.05 0.1 0.2" STRAIN=3 TRANSIENT=1 \
-  INCLINE="0:21 20:32" RAMP="0:21" H=10 LENGTH=20 DURATION=120 TRANSIENT_TIME=60 RAMP_TRANSIENT=30 RAMP_RATE=0.1
+  INCLINE="0:21 20:32" RAMP="0:21" H=10 LENGTH=20 KAPPA_INCLINE=1e3 DURATION=120 TRANSIENT_TIME=60 RAMP_TRANSIENT=30 RAMP_RATE=0.1
 QUICK_RESULTS ?= runs/quick
 quick:
 	$(MAKE) --no-print-directory report $(QUICK) RESULTS=$(QUICK_RESULTS)
