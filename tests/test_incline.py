@@ -84,6 +84,17 @@ def test_ramp_lowers_slope_until_flow_stops_and_reports_stopping_angle(tmp_path)
     assert 5 < summary['stopping_angle'] < 21
 
 
+def test_rising_ramp_runs_until_the_flow_accelerates_and_reports_the_angle(tmp_path):
+    out = tmp_path / 'rising'
+    summary, _ = run_incline(out, protocol='ramp', theta=22, ramp_rate=-0.01, ramp_window=0.5, duration=1000, transient=40)
+    windows = summary['ramp_windows']
+    print(f"accelerating from {summary['accelerating_angle']:.2f} deg; unsteadiness per window:",
+          [round(w['bulk_unsteadiness'], 3) for w in windows])
+    assert summary['regime'] == 'accelerating' and 22 < summary['accelerating_angle'] < 40
+    assert min(w['bulk_unsteadiness'] for w in windows[-2:]) > 0.05 and windows[-1]['theta_to'] > windows[0]['theta_from']
+    assert windows[0]['bulk_unsteadiness'] < 0.05  # it started from a flow that was not accelerating
+
+
 def test_cohesion_makes_a_surface_plug_and_breaks_bagnold_scaling(tmp_path, steady_flow):
     # H = 20, Bo_g = 50 at 34 degrees: eta grows from ~3 at the base to >20 near the surface. (At H = 15 the
     # top layers' shear rate sat at 8-12 % of the base's in two realisations: on the 10 % edge of the plug

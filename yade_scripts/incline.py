@@ -4,6 +4,7 @@
 #
 #   bin/yade -n -x yade_scripts/incline.py theta=22 Bo=50 H=30
 #   bin/yade -n -x yade_scripts/incline.py protocol=ramp theta=30 Bo=100     (slope lowered until it stops)
+#   bin/yade -n -x yade_scripts/incline.py protocol=ramp theta=21 ramp_rate=-0.02   (raised until it accelerates)
 #
 # Outputs in runs/incline/<name>/ (or out=...): params.json, timeseries.csv, profiles.csv (time-averaged
 # over t >= transient; the ramp: profiles_ramp.csv, one block per window of slope), state.yade.gz,
@@ -84,7 +85,8 @@ recorder = InclineRecorder(O.engines[-2], L)
 theta = p['theta']
 record_steps = max(1, int(round(p['record_time'] / O.dt)))
 stop_rule = StopRule(p['transient'])
-stopping_angle = None
+stopping_angle = accelerating_angle = None
+ACCELERATING = 0.05
 window_from, ramp_windows, ramp_rows = p['theta'], [], []
 
 
@@ -141,14 +143,20 @@ while O.time < p['duration']:
             theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
             newton.gravity = Vector3(*gravity(theta))
         recorder.accumulate()
-        if p['protocol'] == 'ramp' and window_from - theta >= p['ramp_window']:
+        if p['protocol'] == 'ramp' and abs(window_from - theta) >= p['ramp_window']:
             close_ramp_window(theta)
+            # a rising slope ends when the flow accelerates: over each of the last two windows, more than
+            # ACCELERATING of the driving weight went into accelerating the grains (0 in a steady flow; a
+            # quasi-steady ramp at 0.01 deg/time on H = 10 lags by 0.00-0.04, measured)
+            if p['ramp_rate'] < 0 and len(ramp_windows) >= 2 and all(w['bulk_unsteadiness'] > ACCELERATING for w in ramp_windows[-2:]):
+                accelerating_angle = ramp_windows[-2]['theta_from']
+                break
     recorder.record(theta)
     row = recorder.rows[-1]
     if stop_rule.update(row[0], row[3], row[4]) and O.time > 20.0:  # the rule: analysis.incline_profiles.StopRule
         stopping_angle = theta
         break
-    if theta <= 0:
+    if p['protocol'] == 'ramp' and not 0 < theta < 89:
         break
     if len(recorder.rows) % 200 == 0:
         atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
@@ -159,8 +167,10 @@ atomic_save_state(out / 'state.yade.gz')
 
 series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
-           'regime': 'stopped' if stopping_angle is not None else regime(series[:, 0], series[:, 3], series[:, 4], g * math.sin(math.radians(theta))),
-           'stopping_angle': stopping_angle, 'tan_theta': math.tan(math.radians(p['theta'])),
+           'regime': ('stopped' if stopping_angle is not None else 'accelerating' if accelerating_angle is not None
+                      else regime(series[:, 0], series[:, 3], series[:, 4], g * math.sin(math.radians(theta)))),
+           'stopping_angle': stopping_angle, 'accelerating_angle': accelerating_angle,
+           'tan_theta': math.tan(math.radians(p['theta'])),
            # a layer that never flowed after the transient has no stopping angle (seen: a cohesive block rocking
            # on its tangential springs at Bo 200, 38 degrees, U within +-0.1 and decaying)
            'max_velocity_after_transient': stop_rule.u_max,

@@ -17,7 +17,8 @@ PARAMETERS = {
     'transient': (300.0, lambda v: v >= 0, '>= 0 (time discarded before averaging)'),
     'record_time': (0.5, lambda v: 0 < v <= 100, 'in (0, 100]'),
     'protocol': ('steady', lambda v: v in ('steady', 'ramp'), "'steady' or 'ramp'"),
-    'ramp_rate': (0.02, lambda v: 0 < v <= 1, 'in (0, 1] degrees per unit time (ramp: the slope decreases)'),
+    'ramp_rate': (0.02, lambda v: 0 < abs(v) <= 1, 'in [-1, 0) or (0, 1] degrees per unit time (ramp: > 0 lowers the slope '
+                  'until the flow stops, < 0 raises it until the flow accelerates)'),
     'ramp_window': (1.0, lambda v: 0 < v <= 45, 'in (0, 45] degrees (ramp: profiles averaged over each such span of slope)'),
     'engines': ('lean', lambda v: v in ('lean', 'stock'), "'lean' (the plugin's 2D contact loop and integrator) or 'stock' (YADE's)"),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/incline/<name>)'),
