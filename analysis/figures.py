@@ -173,8 +173,9 @@ def fig3(incline, out_dir, ramp_slopes=2):
             label = (f"Bo = {s['params']['Bo']:g}, θ = {th:g}°" + (' (ramp)' if ramp else '')
                      + (f", κ = {s['params']['kappa']:g}" if len(kappas) > 1 else ''))
             style = styles[1 + k % 3] if ramp else styles[0]
-            ax_v.plot(prof['v'][inside], prof['y'][inside], style, color=col[s['params']['Bo']], label=label)
-            ax_i.plot(prof['I'][inside], prof['y'][inside], style, color=col[s['params']['Bo']])
+            width = 1.5 if s['params']['kappa'] == min(kappas) else 3.0  # thick: the stiffer runs
+            ax_v.plot(prof['v'][inside], prof['y'][inside], style, lw=width, color=col[s['params']['Bo']], label=label)
+            ax_i.plot(prof['I'][inside], prof['y'][inside], style, lw=width, color=col[s['params']['Bo']])
     ax_v.set_xlabel('velocity v(y) / √(g d)')
     ax_i.set_xlabel('inertial number I(y)')
     for ax in (ax_v, ax_i):
