@@ -4,30 +4,14 @@
 import sys
 
 from yade import O
-from yade.minieigenHP import Matrix3, Vector3
-from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
-from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, lattice, save_cell, time_step
-from contact_engines import cohesive_engines
-from disks import disk
+from bench.dense_lattice import SHEAR_RATE, lattice, save_cell
+from bench.yade_cell import shear_cell
 
 n = int(sys.argv[1])
 strain = float(sys.argv[2]) if len(sys.argv) > 2 else 3.0
 side, grains = lattice(n)
-O.periodic = True
-O.cell.hSize = Matrix3(side, 0, 0, 0, side, 0, 0, 0, 3.0)
-O.cell.homoDeform = 1
-O.cell.flipFlippable = True
-mat = O.materials.append(CohesiveTensileMat(kn=KN, ktOverKn=KT_OVER_KN, restitution=RESTITUTION, frictionCoeff=MU))
-O.bodies.append([disk((x, y), r, mat) for x, y, r in grains])
-ctrl = PlaneShearController(pressure=1.0, gp=GP, shearRate=SHEAR_RATE)
-O.engines = cohesive_engines(extra=[ctrl])
-O.dt = time_step()
-shear = Matrix3(0, SHEAR_RATE, 0, 0, 0, 0, 0, 0, 0)
-O.cell.velGrad = shear
-O.engines[-1].prevVelGrad = shear
-for b in O.bodies:
-    b.state.vel = Vector3(SHEAR_RATE * b.state.pos[1], 0, 0)
+ctrl = shear_cell(side, side, 0.0, [(x, y, r, SHEAR_RATE * y, 0.0, 0.0) for x, y, r in grains])
 O.run(int(strain / SHEAR_RATE / O.dt), True)
 O.cell.flipCell()  # the tilt back into [-L/2, L/2], as LAMMPS keeps it
 h = O.cell.hSize

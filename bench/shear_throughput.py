@@ -6,32 +6,15 @@ import sys
 import time
 
 from yade import O
-from yade.minieigenHP import Matrix3, Vector3
-from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
-from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, load_cell, time_step
-from contact_engines import cohesive_engines
-from disks import disk
+from bench.dense_lattice import load_cell
+from bench.yade_cell import shear_cell
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
 lean = not (len(sys.argv) > 3 and sys.argv[3] == 'stock')
 cell = load_cell(n)
-O.periodic = True
-O.cell.hSize = Matrix3(cell['L'], cell['xy'], 0, 0, cell['H'], 0, 0, 0, 3.0)
-O.cell.homoDeform = 1
-O.cell.flipFlippable = True
-mat = O.materials.append(CohesiveTensileMat(kn=KN, ktOverKn=KT_OVER_KN, restitution=RESTITUTION, frictionCoeff=MU))
-O.bodies.append([disk((x, y), r, mat) for x, y, r, *_ in cell['disks']])
-for b, (*_, vx, vy, wz) in zip(O.bodies, cell['disks']):
-    b.state.vel = Vector3(vx, vy, 0)
-    b.state.angVel = Vector3(0, 0, wz)
-ctrl = PlaneShearController(pressure=1.0, gp=GP, shearRate=SHEAR_RATE)
-O.engines = cohesive_engines(extra=[ctrl], lean=lean)
-O.dt = time_step()
-shear = Matrix3(0, SHEAR_RATE, 0, 0, 0, 0, 0, 0, 0)
-O.cell.velGrad = shear
-O.engines[-1].prevVelGrad = shear
+ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean)
 O.run(1000, True)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)

@@ -45,6 +45,20 @@ shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::between(const CohesiveTensi
 	return phys;
 }
 
+Vector3r CohesiveTensilePhys::updateForces(Real h, const Vector3r& n, Real hdotHalf, const Vector3r& shearInc, bool extrapolateRate)
+{
+	const Real hdot = extrapolateRate ? cohesive_tensile::overlap_rate_now(hdotHalf, prevHdot) : hdotHalf;
+	prevHdot        = hdotHalf;
+	const Real N       = cohesive_tensile::normal_force(kn, zeta, pullOff, h, hdot);
+	elasticNormalForce = cohesive_tensile::elastic_normal_force(kn, h);
+	totalNormalForce   = N;
+	isAttractive       = N < 0;
+	normalForce        = N * n;
+	shearForce -= ks * shearInc;
+	shearForce *= cohesive_tensile::coulomb_scale(shearForce.squaredNorm(), cohesive_tensile::coulomb_limit(frictionCoeff, kn, h));
+	return -normalForce - shearForce;
+}
+
 void Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys::go(
         const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I)
 {
@@ -71,21 +85,8 @@ bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr
 	// image of body 2 moves with the cell's shift velocity (nonzero in a sheared cell).
 	Vector3r relVel = s2->vel - s1->vel;
 	if (scene->isPeriodic) relVel += scene->cell->intrShiftVel(I->cellDist);
-	const Real hdotHalf = -relVel.dot(n);
-	const Real hdot     = extrapolateRate ? cohesive_tensile::overlap_rate_now(hdotHalf, phys->prevHdot) : hdotHalf;
-	phys->prevHdot      = hdotHalf;
-
-	const Real N             = cohesive_tensile::normal_force(phys->kn, phys->zeta, phys->pullOff, h, hdot);
-	phys->elasticNormalForce = cohesive_tensile::elastic_normal_force(phys->kn, h);
-	phys->totalNormalForce   = N;
-	phys->isAttractive       = N < 0;
-	phys->normalForce        = N * n;
-
-	Vector3r& T = geom->rotate(phys->shearForce); // keep T in the contact plane as it turns
-	T -= phys->ks * geom->shearIncrement();
-	T *= cohesive_tensile::coulomb_scale(T.squaredNorm(), cohesive_tensile::coulomb_limit(phys->frictionCoeff, phys->kn, h));
-
-	const Vector3r f1 = -phys->normalForce - T; // force on body 1
+	geom->rotate(phys->shearForce); // keep T in the contact plane as it turns
+	const Vector3r f1 = phys->updateForces(h, n, -relVel.dot(n), geom->shearIncrement(), extrapolateRate); // on body 1
 	scene->forces.addForce(id1, f1);
 	scene->forces.addForce(id2, -f1);
 	scene->forces.addTorque(id1, (geom->radius1 - 0.5 * h) * n.cross(f1));

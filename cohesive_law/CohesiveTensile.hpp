@@ -42,6 +42,10 @@ public:
 	Real getKt() const { return ks; }
 	// The physics of a pair of these materials, masses m1 and m2 (INFINITY for a fixed body).
 	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
+	// One step of the law (shared by Law2_ScGeom_CohesiveTensilePhys_Basic and DiskContactLoop): overlap h > 0,
+	// normal n from 1 to 2, overlap rate half a step old, shear displacement increment; shearForce already
+	// rotated with the contact. Updates the forces and returns the force on body 1.
+	Vector3r updateForces(Real h, const Vector3r& n, Real hdotHalf, const Vector3r& shearInc, bool extrapolateRate);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(CohesiveTensilePhys, NormShearPhys,
 		"Physics of one contact of :yref:`CohesiveTensileMat` grains. ``kn`` and ``ks`` (= ``kt``) are the stiffnesses; "

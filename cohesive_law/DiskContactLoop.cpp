@@ -1,6 +1,5 @@
 #include "DiskContactLoop.hpp"
 #include "CohesiveTensile.hpp"
-#include "cohesive_tensile_kernel.h"
 
 #include <core/Scene.hpp>
 #include <core/State.hpp>
@@ -57,14 +56,13 @@ void DiskContactLoop::action()
 		}
 		const State& st = *b->state;
 		disks[id]       = Disk { st.pos, st.vel, st.angVel, radius(*b) };
-		if (periodic && b->isDynamic()) {
+		if (sumStress && periodic && b->isDynamic()) {
 			const Vector3r u = st.vel - velGrad * st.pos;
 			mass += st.mass;
 			mu += st.mass * u;
 			muu += st.mass * u * u.transpose();
 		}
 	}
-	kineticStressSum = mass > 0 ? Matrix3r(muu - mu * mu.transpose() / mass) : Matrix3r::Zero();
 	for (const auto& I : *scene->interactions) {
 		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
@@ -119,33 +117,23 @@ void DiskContactLoop::action()
 		Vector3r       relVel       = alpha * (s2.vel - s1.vel + shiftVel) + s2.angVel.cross(-r2 * n) - s1.angVel.cross(r1 * n);
 		geom->shearInc              = (relVel - n.dot(relVel) * n) * dt;
 
-		// the law, as Law2_ScGeom_CohesiveTensilePhys_Basic
-		const Real hdotHalf      = -(s2.vel - s1.vel + shiftVel).dot(n);
-		const Real hdot          = extrapolateRate ? cohesive_tensile::overlap_rate_now(hdotHalf, phys->prevHdot) : hdotHalf;
-		phys->prevHdot           = hdotHalf;
-		const Real N             = cohesive_tensile::normal_force(phys->kn, phys->zeta, phys->pullOff, h, hdot);
-		phys->elasticNormalForce = cohesive_tensile::elastic_normal_force(phys->kn, h);
-		phys->totalNormalForce   = N;
-		phys->isAttractive       = N < 0;
-		phys->normalForce        = N * n;
-		Vector3r& T              = phys->shearForce;
-		T -= T.cross(rotationAxis); // keep T in the contact plane as it turns
-		T -= phys->ks * geom->shearInc;
-		T *= cohesive_tensile::coulomb_scale(T.squaredNorm(), cohesive_tensile::coulomb_limit(phys->frictionCoeff, phys->kn, h));
-
-		const Vector3r f1 = -phys->normalForce - T; // force on body 1
+		phys->shearForce -= phys->shearForce.cross(rotationAxis); // keep T in the contact plane as it turns
+		const Vector3r f1 = phys->updateForces(h, n, -(s2.vel - s1.vel + shiftVel).dot(n), geom->shearInc, extrapolateRate); // on body 1
 		bodyForces[id1] += f1;
 		bodyForces[id2] -= f1;
 		bodyTorques[id1] += (r1 - 0.5 * h) * n.cross(f1);
 		bodyTorques[id2] += (r2 - 0.5 * h) * n.cross(f1);
-		sigma -= f1 * branch.transpose();
+		if (sumStress) sigma -= f1 * branch.transpose();
 	}
 	for (size_t id = 0; id < nBodies; id++) {
 		if (bodyForces[id] != Vector3r::Zero()) scene->forces.addForce(id, bodyForces[id]);
 		if (bodyTorques[id] != Vector3r::Zero()) scene->forces.addTorque(id, bodyTorques[id]);
 	}
-	contactStressSum = sigma;
-	stressIter       = scene->iter;
+	if (sumStress) {
+		contactStressSum = sigma;
+		kineticStressSum = mass > 0 ? Matrix3r(muu - mu * mu.transpose() / mass) : Matrix3r::Zero();
+		stressIter       = scene->iter;
+	}
 }
 
 } // namespace yade

@@ -34,9 +34,10 @@ public:
 		"everything reading the contacts works unchanged. Every body must be a Sphere with a CohesiveTensileMat, in the "
 		"plane z = 0 (checked on each new contact).",
 		((bool, extrapolateRate, false, , "As :yref:`Law2_ScGeom_CohesiveTensilePhys_Basic.extrapolateRate`."))
+		((bool, sumStress, false, , "Sum the cell's contact and kinetic stress this step (for :yref:`PlaneShearController`, which takes them instead of looping again; cohesive_engines sets it when the scene has one)."))
 		((Matrix3r, contactStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_c f_2 \\otimes \\ell_{12}$ over this step's contacts (force on body 2, branch from 1 to 2 across the periodic cell), not divided by the area."))
 		((Matrix3r, kineticStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_i m_i v'_i \\otimes v'_i$ over the dynamic bodies, $v'$ relative to the mean flow about the centre of mass (as :yref:`PlaneShearController`), periodic cells only; not divided by the area."))
-		((long, stressIter, -1, Attr::readonly, "The step at which ``contactStressSum`` was summed."))
+		((long, stressIter, -1, Attr::readonly, "The step at which the stress sums were last made (with ``sumStress``)."))
 	);
 	// clang-format on
 };

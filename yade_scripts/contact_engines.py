@@ -10,12 +10,13 @@ import math
 from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys,
-                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator)
+                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PlaneShearController)
 
 
-def contact_loop(label='contacts', lean=True, extrapolate_rate=False):
+def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress=False):
+    """sum_stress: the lean loop also sums the cell stress, for a PlaneShearController."""
     if lean:
-        return DiskContactLoop(extrapolateRate=extrapolate_rate, label=label)
+        return DiskContactLoop(extrapolateRate=extrapolate_rate, sumStress=sum_stress, label=label)
     return InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
                            [Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys()],
                            [Law2_ScGeom_CohesiveTensilePhys_Basic(extrapolateRate=extrapolate_rate)], label=label)
@@ -26,9 +27,13 @@ def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=Tru
     newton = DiskNewtonIntegrator if lean else NewtonIntegrator
     return [ForceResetter(),
             InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, label='collider'),
-            contact_loop(lean=lean, extrapolate_rate=extrapolate_rate),
+            contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
             newton(damping=0, gravity=Vector3(*gravity), label='newton')]
+
+
+def has_shear_controller(engines):
+    return any(isinstance(e, PlaneShearController) for e in engines)
 
 
 def lean_engines(engines):
@@ -38,7 +43,7 @@ def lean_engines(engines):
     for e in engines:
         if isinstance(e, InteractionLoop):
             law = e.lawDispatcher.functors[0]
-            e = DiskContactLoop(extrapolateRate=law.extrapolateRate, label=e.label)
+            e = DiskContactLoop(extrapolateRate=law.extrapolateRate, sumStress=has_shear_controller(engines), label=e.label)
         elif type(e) is NewtonIntegrator:
             e = newton = DiskNewtonIntegrator(damping=e.damping, gravity=e.gravity, prevVelGrad=e.prevVelGrad, label=e.label)
         out.append(e)

@@ -56,6 +56,13 @@ def checkpoint(recorder):
     atomic_save_state(state_file)
 
 
+def load_state(path):
+    """A saved scene, on the engines asked for (a state saved before the lean path has YADE's)."""
+    O.load(str(path))
+    if p['engines'] == 'lean':
+        O.engines = lean_engines(O.engines)
+
+
 def set_cohesion(pull_off):
     """Nc in the material and in every existing contact."""
     for mat in O.materials:
@@ -87,9 +94,7 @@ def start_shear(ctrl, rate, added_rate):
 
 
 if state_file.exists():  # --- continue an unfinished run ------------------------------------------
-    O.load(str(state_file))
-    if p['engines'] == 'lean':
-        O.engines = lean_engines(O.engines)  # a state saved before the lean path
+    load_state(state_file)
     rows = []
     if series_file.exists():
         data = read_csv(series_file)
@@ -105,9 +110,7 @@ if state_file.exists():  # --- continue an unfinished run ----------------------
 elif p['start_from']:  # --- a warm start from another run's state: new eta and shear rate, then on ---
     source = json.loads((Path(p['start_from']) / 'params.json').read_text())  # checked by shear_params.check
     atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
-    O.load(str(Path(p['start_from']) / 'state.yade.gz'))
-    if p['engines'] == 'lean':
-        O.engines = lean_engines(O.engines)
+    load_state(Path(p['start_from']) / 'state.yade.gz')
     ctrl = controller()
     set_cohesion(p['eta'] * P * d)
     rate = p['I'] * math.sqrt(P / m)

@@ -1,0 +1,28 @@
+"""The benchmark shear cell (bench/dense_lattice.py) in YADE, for bench/prepare_cell.py and bench/shear_throughput.py."""
+from yade import O
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat, PlaneShearController
+
+from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, time_step
+from contact_engines import cohesive_engines
+from disks import disk
+
+
+def shear_cell(L, H, xy, disks, lean=True):
+    """disks: [(x, y, r, vx, vy, wz), ...], total velocities; returns the PlaneShearController."""
+    O.periodic = True
+    O.cell.hSize = Matrix3(L, xy, 0, 0, H, 0, 0, 0, 3.0)
+    O.cell.homoDeform = 1
+    O.cell.flipFlippable = True
+    mat = O.materials.append(CohesiveTensileMat(kn=KN, ktOverKn=KT_OVER_KN, restitution=RESTITUTION, frictionCoeff=MU))
+    O.bodies.append([disk((x, y), r, mat) for x, y, r, *_ in disks])
+    for b, (*_, vx, vy, wz) in zip(O.bodies, disks):
+        b.state.vel = Vector3(vx, vy, 0)
+        b.state.angVel = Vector3(0, 0, wz)
+    ctrl = PlaneShearController(pressure=1.0, gp=GP, shearRate=SHEAR_RATE)
+    O.engines = cohesive_engines(extra=[ctrl], lean=lean)
+    O.dt = time_step()
+    shear = Matrix3(0, SHEAR_RATE, 0, 0, 0, 0, 0, 0, 0)
+    O.cell.velGrad = shear
+    O.engines[-1].prevVelGrad = shear  # the velocities already hold the mean flow
+    return ctrl
