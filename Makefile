@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-kernel bench bench-shear bench-deps bench-lammps stability profile clean
+.PHONY: help setup deps yade plugin test test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
@@ -27,6 +27,8 @@ help:
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
+	@echo "make time-to-answer CPU time to mu* +- 0.005 at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer.json)"
+	@echo "make accuracy-cost one setting at a time (dt, kappa, n, Verlet distance, averaging strain): error against CPU time (results/accuracy_cost*)"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
 setup: deps yade plugin
@@ -66,7 +68,17 @@ profile: plugin
 
 # where the time step and the controller's gp make plane shear fail: results/stability.csv and .png
 stability: plugin
-	$(PYTHON) bench/stability.py results
+	$(PYTHON) bench/stability.py results runs/stability
+
+# accuracy against cost: the sweeps run two at a time (resumable, runs/accuracy_cost), then charts and tables
+accuracy-cost: plugin
+	$(PYTHON) bench/accuracy_cost.py runs/accuracy_cost 2
+	$(PYTHON) -m analysis.accuracy_cost runs/accuracy_cost results
+
+# mu* +- 0.005 at I = 0.05, eta = 30: a fresh packing against a warm start from the sweep's I = 0.1 state
+time-to-answer: plugin
+	@[ -f runs/accuracy_cost/I0.1_eta30/base/summary.json ] || { echo "run 'make accuracy-cost' first (the warm start's source)"; exit 1; }
+	$(PYTHON) bench/time_to_answer.py runs/accuracy_cost/I0.1_eta30/base runs/time_to_answer results
 
 # Plane shear throughput, 1 and 2 threads, n = 1000 and 4000, interleaved.
 # (the lean path is serial; YADE's stock engines run on OpenMP threads: one run per core is the campaigns' way)

@@ -135,7 +135,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     smallest = min(b.state.mass for b in O.bodies)
     O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
     ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
-    O.engines = cohesive_engines(extra=[ctrl], lean=p['engines'] == 'lean')
+    O.engines = cohesive_engines(verlet_distance=-p['verlet'], extra=[ctrl], lean=p['engines'] == 'lean')
 
     # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
     t_unit = math.sqrt(m / P)
@@ -159,7 +159,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
 # --- run to the target strain, checkpointing ------------------------------------------------------------
 ctrl = controller()
 rate = ctrl.shearRate
-steps_start, wall_shear = O.iter, time.time()
+steps_start, wall_shear, cpu_shear = O.iter, time.time(), time.process_time()
 while ctrl.strain < p['strain'] - 1e-12:
     chunk = min(p['checkpoint_strain'], p['strain'] - ctrl.strain)
     O.run(max(1, int(math.ceil(chunk / (rate * O.dt)))), True)
@@ -207,6 +207,8 @@ summary = {
                       'error': 'block averaging (Flyvbjerg-Petersen), largest level with >= 16 blocks'},
     'strain_reached': ctrl.strain, 'stopped_at_target': bool(p['target_error'] > 0 and ctrl.strain < p['strain'] - 1e-9),
     'n': len(O.bodies), 'dt': O.dt, 'steps': O.iter, 'wall_time_s': time.time() - wall_start,
+    # CPU time of this process, all threads (a resumed run counts its last session only); of which shearing:
+    'cpu_time_s': time.process_time(), 'cpu_time_shear_s': time.process_time() - cpu_shear,
     'shear_steps_this_session': steps_shear,
     'steps_per_s': steps_shear / wall if wall > 0 else float('nan'),
     'disk_steps_per_s': len(O.bodies) * steps_shear / wall if wall > 0 else float('nan'),

@@ -15,6 +15,7 @@ PARAMETERS = {
     'gp': (1.0, lambda v: 0 < v <= 1e3, 'in (0, 1e3] (units of sqrt(m kn))'),
     'n': (1000, lambda v: 16 <= v <= 10 ** 6 and v == int(v), 'an integer in [16, 1e6]'),
     'dt_fraction': (1 / 50, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (of the binary contact time)'),
+    'verlet': (0.1, lambda v: 0 < v <= 5, 'in (0, 5] (collider sweep distance, in units of the smallest radius)'),
     'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
     'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
     'transient_strain': (2.0, lambda v: v >= 0, '>= 0'),
@@ -41,7 +42,7 @@ def check(params):
 
 
 # settings a warm start must share with the run it starts from (I and eta may differ)
-WARM_START_SHARED = ('n', 'kappa', 'e', 'mu', 'kt_over_kn', 'gp', 'dt_fraction', 'aspect')
+WARM_START_SHARED = ('n', 'kappa', 'e', 'mu', 'kt_over_kn', 'gp', 'dt_fraction', 'aspect', 'verlet')
 
 
 def check_warm_start(p):
@@ -52,8 +53,9 @@ def check_warm_start(p):
                          "params.json and state.yade.gz")
     src = json.loads((source / 'params.json').read_text())
     for k in WARM_START_SHARED:
-        if src.get(k) != p[k]:
-            raise ValueError(f"plane shear: start_from run has {k} = {src.get(k)!r}, this run {k} = {p[k]!r}: they must match")
+        theirs = src.get(k, PARAMETERS[k][0])  # a run made before a parameter existed had its default
+        if theirs != p[k]:
+            raise ValueError(f"plane shear: start_from run has {k} = {theirs!r}, this run {k} = {p[k]!r}: they must match")
 
 
 def run_name(p):

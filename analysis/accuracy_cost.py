@@ -1,0 +1,242 @@
+"""Accuracy against cost of plane shear, from the runs of bench/accuracy_cost.py: per point of the law and
+per setting, mu* and its deviation from the converged reference in units of the error bar, against the
+CPU time; the averaging strain and the transient from the base runs' time series; the Pareto front of
+error against cost. Writes OUT/accuracy_cost.{csv,md} and OUT/accuracy_cost_{settings,pareto}.png.
+
+    /usr/bin/python3 -m analysis.accuracy_cost RUNS_DIR OUT_DIR
+
+The converged mu* of a point: the base run corrected by each setting's reference run (errors assumed
+additive, one setting at a time): mu_conv = mu_base + sum_s (mu_ref_s - mu_base), its variance the sum of
+the references' variances plus (1 - k)^2 that of the base, k = the number of settings with a reference.
+The error of a run: sqrt(err^2 + (mu - mu_conv)^2), its statistical and its systematic part.
+"""
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from analysis.steady import friction_from_stress, steady_window
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
+from accuracy_cost import BASE, POINTS, REFERENCE, SWEEPS, run_dir  # noqa: E402  (the sweep's own definition)
+
+LABELS = {'dt_fraction': 'dt / t_c', 'kappa': 'κ = k_n / P', 'n': 'disks n', 'verlet': 'Verlet distance / r_min',
+          'strain': 'averaging strain'}
+
+
+def load(out):
+    """A run's summary as a flat record, or None if it did not finish."""
+    f = Path(out) / 'summary.json'
+    if not f.exists():
+        return None
+    s = json.loads(f.read_text())
+    return {'mu': s['mu_star']['mean'], 'err': s['mu_star']['err'], 'nu': s['steady']['nu']['mean'],
+            'nu_err': s['steady']['nu']['err'], 'cpu_s': s['cpu_time_s'], 'cpu_shear_s': s['cpu_time_shear_s'],
+            'disk_steps_per_s': s['disk_steps_per_s'], 'steps': s['steps'], 'n': s['n'],
+            'max_overlap': s['steady']['max_overlap']['mean'], 'strain': s['strain_reached'],
+            'transient': s['params']['transient_strain']}
+
+
+def series(out):
+    """A run's time series, column name -> array."""
+    with open(Path(out) / 'timeseries.csv') as f:
+        rows = list(csv.reader(f))
+    return {c: np.array([float(r[k]) for r in rows[1:]]) for k, c in enumerate(rows[0])}
+
+
+def sweep_rows(runs):
+    """One row per finished run: point, setting, value and its record."""
+    rows = []
+    for point in POINTS:
+        for setting, values in SWEEPS.items():
+            for v in values:
+                r = load(run_dir(runs, point, setting, v))
+                if r is not None:
+                    rows.append({'point': point, 'setting': setting, 'value': v, **r})
+    return rows
+
+
+def converged(rows, point):
+    """mu_conv and its error for a point (see the module doc), or None without a base run."""
+    base = next((r for r in rows if r['point'] == point and r['value'] == BASE[r['setting']]), None)
+    if base is None:
+        return None
+    refs = [next((r for r in rows if r['point'] == point and r['setting'] == s and r['value'] == v), None)
+            for s, v in REFERENCE.items() if v != BASE[s]]
+    refs = [r for r in refs if r is not None]
+    mu = base['mu'] + sum(r['mu'] - base['mu'] for r in refs)
+    var = sum(r['err'] ** 2 for r in refs) + (1 - len(refs)) ** 2 * base['err'] ** 2
+    return mu, math.sqrt(var), base
+
+
+def with_deviations(rows):
+    """Each row gains: dev (from its sweep's reference), z (dev in units of the combined error bar),
+    total_err (statistical and systematic, against the point's converged mu*)."""
+    for r in rows:
+        ref = next((q for q in rows if q['point'] == r['point'] and q['setting'] == r['setting']
+                    and q['value'] == REFERENCE[r['setting']]), None)
+        if ref is not None:
+            r['dev'] = r['mu'] - ref['mu']
+            both = math.hypot(r['err'], ref['err']) if ref is not r else r['err']
+            r['z'] = r['dev'] / both if ref is not r else 0.0
+        conv = converged(rows, r['point'])
+        if conv is not None:
+            r['total_err'] = math.hypot(r['err'], r['mu'] - conv[0])
+    return rows
+
+
+def averaging_strain_rows(runs, point, lengths=(0.5, 1, 2, 4, 8, 16, 32)):
+    """The base run cut to shorter averaging windows: mu* +- err and the CPU time a run of that length
+    would have taken (preparation plus shear time in proportion to the strain)."""
+    out = run_dir(runs, point, 'n', BASE['n'])
+    base = load(out)
+    if base is None:
+        return []
+    s = series(out)
+    prep = base['cpu_s'] - base['cpu_shear_s']
+    rows = []
+    for length in lengths:
+        end = base['transient'] + length
+        if end > s['strain'][-1] + 1e-9:
+            break
+        window = [i for i in steady_window(s['strain'], base['transient']) if s['strain'][i] <= end + 1e-9]
+        if len(window) < 32:
+            continue
+        f = friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], window)
+        rows.append({'point': point, 'setting': 'strain', 'value': length, 'mu': f['mean'], 'err': f['err'],
+                     'cpu_s': prep + base['cpu_shear_s'] * end / base['strain']})
+    return rows
+
+
+def transient_rows(runs, point, starts=(0, 0.25, 0.5, 1, 2, 4, 6)):
+    """mu* of the base run averaged from each start strain to its end: how long the transient is."""
+    out = run_dir(runs, point, 'n', BASE['n'])
+    if load(out) is None:
+        return []
+    s = series(out)
+    res = []
+    for t0 in starts:
+        window = steady_window(s['strain'], t0)
+        if len(window) >= 32:
+            f = friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], window)
+            res.append({'point': point, 'from_strain': t0, 'mu': f['mean'], 'err': f['err']})
+    return res
+
+
+def pareto(points):
+    """The (cost, error) pairs that no other pair beats in both."""
+    front, best = [], math.inf
+    for c, e, *rest in sorted(points):
+        if e < best:
+            front.append((c, e, *rest))
+            best = e
+    return front
+
+
+def figures(rows, strain_rows, out):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    settings = list(SWEEPS) + ['strain']
+    colors = dict(zip(POINTS, ['C0', 'C1', 'C3']))
+    fig, axes = plt.subplots(2, len(settings), figsize=(3.2 * len(settings), 6), sharey='row')
+    for col, setting in enumerate(settings):
+        for point in POINTS:
+            sel = sorted((r for r in rows + strain_rows if r['point'] == point and r['setting'] == setting),
+                         key=lambda r: r['value'])
+            if not sel:
+                continue
+            conv = converged(rows, point)
+            if conv is None:
+                continue
+            x = [r['value'] for r in sel]
+            axes[0, col].errorbar(x, [(r['mu'] - conv[0]) / conv[0] * 100 for r in sel],
+                                  yerr=[r['err'] / conv[0] * 100 for r in sel], fmt='o-', color=colors[point],
+                                  capsize=2, ms=4, label=point.replace('_', ', ').replace('eta', 'η = ').replace('I', 'I = '))
+            axes[1, col].plot(x, [r['cpu_s'] for r in sel], 'o-', color=colors[point], ms=4)
+        base_value = BASE.get(setting)
+        for ax in axes[:, col]:
+            ax.set_xscale('log')
+            if base_value is not None:
+                ax.axvline(base_value, color='0.6', lw=0.8, ls=':')
+        axes[0, col].axhline(0, color='k', lw=0.6)
+        axes[1, col].set_xlabel(LABELS[setting])
+        axes[1, col].set_yscale('log')
+    axes[0, 0].set_ylabel('(μ* − μ*_conv) / μ*_conv  (%)')
+    axes[1, 0].set_ylabel('CPU time of the run (s)')
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / 'accuracy_cost_settings.png', dpi=130)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, len(POINTS), figsize=(4.2 * len(POINTS), 3.8))
+    markers = dict(zip(settings, 'osD^v'))
+    for ax, point in zip(axes, POINTS):
+        conv = converged(rows, point)
+        if conv is None:
+            continue
+        pts = []
+        for r in rows + strain_rows:
+            if r['point'] != point:
+                continue
+            e = math.hypot(r['err'], r['mu'] - conv[0]) / conv[0] * 100
+            pts.append((r['cpu_s'], e, r['setting'], r['value']))
+        for setting in settings:
+            sel = [p for p in pts if p[2] == setting]
+            ax.plot([p[0] for p in sel], [p[1] for p in sel], markers[setting], mfc='none', label=LABELS[setting])
+        front = pareto(pts)
+        ax.plot([p[0] for p in front], [p[1] for p in front], 'k-', lw=1, label='Pareto front')
+        ax.set_xscale('log')
+        ax.set_yscale('log')
+        ax.set_xlabel('CPU time (s)')
+        ax.set_title(point.replace('_', ', ').replace('eta', 'η = ').replace('I', 'I = '), fontsize=10)
+    axes[0].set_ylabel('error of μ*: statistical ⊕ systematic (%)')
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / 'accuracy_cost_pareto.png', dpi=130)
+    plt.close(fig)
+
+
+def table(rows, strain_rows, transients):
+    lines = ['| point | setting | value | μ* | err | dev from sweep ref | z | total err (%) | ν | CPU s | disk-steps/s |',
+             '|---|---|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        lines.append(f"| {r['point']} | {r['setting']} | {r['value']:g} | {r['mu']:.4f} | {r['err']:.4f} | "
+                     f"{r.get('dev', float('nan')):+.4f} | {r.get('z', float('nan')):+.1f} | "
+                     f"{100 * r.get('total_err', float('nan')) / abs(r['mu']):.2f} | {r['nu']:.4f} | {r['cpu_s']:.0f} | "
+                     f"{r['disk_steps_per_s'] / 1e6:.2f} M |")
+    lines += ['', '| point | averaging strain | μ* | err | CPU s (estimated) |', '|---|---|---|---|---|']
+    lines += [f"| {r['point']} | {r['value']:g} | {r['mu']:.4f} | {r['err']:.4f} | {r['cpu_s']:.0f} |" for r in strain_rows]
+    lines += ['', '| point | averaged from strain | μ* | err |', '|---|---|---|---|']
+    lines += [f"| {r['point']} | {r['from_strain']:g} | {r['mu']:.4f} | {r['err']:.4f} |" for r in transients]
+    return '\n'.join(lines) + '\n'
+
+
+def main(runs, out):
+    runs, out = Path(runs), Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = with_deviations(sweep_rows(runs))
+    strain_rows = [r for p in POINTS for r in averaging_strain_rows(runs, p)]
+    transients = [r for p in POINTS for r in transient_rows(runs, p)]
+    cols = ['point', 'setting', 'value', 'mu', 'err', 'dev', 'z', 'total_err', 'nu', 'nu_err', 'cpu_s', 'cpu_shear_s',
+            'disk_steps_per_s', 'steps', 'n', 'max_overlap', 'strain']
+    tmp = out / 'accuracy_cost.csv.tmp'
+    with open(tmp, 'w', newline='') as f:
+        w = csv.DictWriter(f, cols, extrasaction='ignore')
+        w.writeheader()
+        w.writerows(rows)
+    tmp.replace(out / 'accuracy_cost.csv')
+    conv = {p: converged(rows, p) for p in POINTS}
+    head = ['| point | μ*_conv | ± |', '|---|---|---|'] + [f'| {p} | {c[0]:.4f} | {c[1]:.4f} |' for p, c in conv.items() if c]
+    tmp = out / 'accuracy_cost_tables.md.tmp'
+    tmp.write_text('\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
+    tmp.replace(out / 'accuracy_cost_tables.md')
+    figures(rows, strain_rows, out)
+    print((out / 'accuracy_cost_tables.md').read_text())
+
+
+if __name__ == '__main__':
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else 'results')

@@ -1,0 +1,68 @@
+"""Time to reach mu* +- 0.005 at I = 0.05, eta = 30, n = 1000, with and without a warm start, both with the
+adaptive run length (target_error), run side by side, one core each. The warm run starts from SOURCE, a
+finished plane-shear run at another I (e.g. the accuracy-cost sweep's I = 0.1, eta = 30 base run). Prints
+and writes OUT/time_to_answer.json; the runs stay in RUNS_DIR (resumable).
+
+    /usr/bin/python3 bench/time_to_answer.py SOURCE [RUNS_DIR [OUT_DIR]]      (make time-to-answer)
+"""
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
+COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
+WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact, see 'transient')
+
+
+def run(out, params):
+    if not (out / 'summary.json').exists():
+        out.mkdir(parents=True, exist_ok=True)
+        with open(out / 'log.txt', 'a') as log:
+            subprocess.call([str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', str(REPO / 'yade_scripts' / 'plane_shear.py'),
+                             *[f'{k}={v}' for k, v in params.items()], f'out={out}'],
+                            stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_NUM_THREADS='1'))
+    f = out / 'summary.json'
+    return json.loads(f.read_text()) if f.exists() else None
+
+
+def transient(out, starts=(0, 0.5, 1, 2, 4)):
+    """mu* averaged from each start strain to the end of the run: what the transient still changes."""
+    sys.path.insert(0, str(REPO))
+    from analysis.accuracy_cost import series
+    from analysis.steady import friction_from_stress, steady_window
+    s = series(out)
+    return {t0: friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], steady_window(s['strain'], t0))['mean']
+            for t0 in starts}
+
+
+def main(source, runs, out_dir):
+    runs, out_dir = Path(runs), Path(out_dir)
+    cases = {'cold': {**POINT, 'transient_strain': COLD_TRANSIENT},
+             'warm': {**POINT, 'transient_strain': WARM_TRANSIENT, 'start_from': str(Path(source).resolve())}}
+    with ThreadPoolExecutor(2) as pool:
+        done = dict(zip(cases, pool.map(lambda c: run(runs / c, cases[c]), cases)))
+    result = {}
+    for case, s in done.items():
+        if s is None:
+            print(f'{case}: did not finish, see {runs / case}/log.txt')
+            continue
+        result[case] = {'mu_star': s['mu_star']['mean'], 'err': s['mu_star']['err'], 'reached': s['stopped_at_target'],
+                        'strain': s['strain_reached'], 'cpu_s': s['cpu_time_s'], 'cpu_shear_s': s['cpu_time_shear_s'],
+                        'mu_from_strain': transient(runs / case)}
+        print(case, json.dumps(result[case]))
+    if len(result) == 2:
+        result['cpu_ratio_cold_over_warm'] = result['cold']['cpu_s'] / result['warm']['cpu_s']
+        print(f"time to mu* +- {POINT['target_error']}: cold {result['cold']['cpu_s']:.0f} s, warm {result['warm']['cpu_s']:.0f} s, "
+              f"ratio {result['cpu_ratio_cold_over_warm']:.2f}")
+    tmp = out_dir / 'time_to_answer.json.tmp'
+    tmp.write_text(json.dumps({'point': POINT, 'source': str(source), **result}, indent=1))
+    tmp.replace(out_dir / 'time_to_answer.json')
+
+
+if __name__ == '__main__':
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else REPO / 'runs' / 'time_to_answer',
+         sys.argv[3] if len(sys.argv) > 3 else REPO / 'results')

@@ -1,0 +1,43 @@
+"""The accuracy-cost analysis on synthetic sweeps with known answers (no YADE)."""
+import math
+
+import pytest
+
+from analysis.accuracy_cost import BASE, REFERENCE, converged, pareto, with_deviations
+
+
+def row(setting, value, mu, err, cpu=1.0, point='p'):
+    return {'point': point, 'setting': setting, 'value': value, 'mu': mu, 'err': err, 'cpu_s': cpu}
+
+
+def synthetic_sweeps(bias):
+    """A point whose mu* moves by bias[setting] between the base value and the reference value."""
+    rows = [row(s, BASE[s], 0.40, 0.004) for s in REFERENCE]
+    rows += [row(s, REFERENCE[s], 0.40 + bias[s], 0.003) for s in REFERENCE if REFERENCE[s] != BASE[s]]
+    return rows
+
+
+def test_converged_mu_adds_the_reference_corrections_of_each_setting():
+    bias = {'dt_fraction': -0.006, 'kappa': 0.010, 'n': -0.002, 'verlet': 0.0}
+    mu, err, base = converged(synthetic_sweeps(bias), 'p')
+    assert mu == pytest.approx(0.40 + sum(bias.values()), abs=1e-12)
+    # three references (3 x 0.003^2) and the base counted (1 - 3)^2 times
+    assert err == pytest.approx(math.sqrt(3 * 0.003 ** 2 + 4 * 0.004 ** 2), rel=1e-12)
+    assert base['mu'] == 0.40
+
+
+def test_deviation_in_error_bars_and_total_error_of_each_run():
+    bias = {'dt_fraction': -0.006, 'kappa': 0.010, 'n': -0.002, 'verlet': 0.0}
+    rows = with_deviations(synthetic_sweeps(bias))
+    base_kappa = next(r for r in rows if r['setting'] == 'kappa' and r['value'] == BASE['kappa'])
+    assert base_kappa['dev'] == pytest.approx(-0.010)
+    assert base_kappa['z'] == pytest.approx(-0.010 / math.hypot(0.004, 0.003))
+    ref_kappa = next(r for r in rows if r['setting'] == 'kappa' and r['value'] == REFERENCE['kappa'])
+    assert ref_kappa['z'] == 0.0
+    # the base run is off the converged mu* by the sum of the biases, beside its statistical error
+    assert base_kappa['total_err'] == pytest.approx(math.hypot(0.004, 0.002), rel=1e-9)
+
+
+def test_pareto_front_keeps_only_undominated_settings():
+    pts = [(10, 0.05, 'a'), (20, 0.02, 'b'), (30, 0.03, 'c'), (40, 0.01, 'd'), (5, 0.2, 'e')]
+    assert [p[2] for p in pareto(pts)] == ['e', 'a', 'b', 'd']
