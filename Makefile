@@ -27,7 +27,7 @@ help:
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
-	@echo "make time-to-answer CPU time to mu* +- 0.005 at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer.json)"
+	@echo "make time-to-answer CPU time to mu* +- TARGET (0.005) at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer_*.json)"
 	@echo "make accuracy-cost one setting at a time (dt, kappa, n, Verlet distance, averaging strain): error against CPU time (results/accuracy_cost*)"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
@@ -75,10 +75,11 @@ accuracy-cost: plugin
 	$(PYTHON) bench/accuracy_cost.py runs/accuracy_cost 2
 	$(PYTHON) -m analysis.accuracy_cost runs/accuracy_cost results
 
-# mu* +- 0.005 at I = 0.05, eta = 30: a fresh packing against a warm start from the sweep's I = 0.1 state
+# mu* +- TARGET at I = 0.05, eta = 30: a fresh packing against a warm start from the sweep's I = 0.1 state
+TARGET ?= 0.005
 time-to-answer: plugin
 	@[ -f runs/accuracy_cost/I0.1_eta30/base/summary.json ] || { echo "run 'make accuracy-cost' first (the warm start's source)"; exit 1; }
-	$(PYTHON) bench/time_to_answer.py runs/accuracy_cost/I0.1_eta30/base runs/time_to_answer results
+	$(PYTHON) bench/time_to_answer.py runs/accuracy_cost/I0.1_eta30/base runs/time_to_answer results $(TARGET)
 
 # Plane shear throughput, 1 and 2 threads, n = 1000 and 4000, interleaved.
 # (the lean path is serial; YADE's stock engines run on OpenMP threads: one run per core is the campaigns' way)

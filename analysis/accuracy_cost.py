@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from accuracy_cost import BASE, POINTS, REFERENCE, SWEEPS, run_dir  # noqa: E402  (the sweep's own definition)
 
 LABELS = {'dt_fraction': 'dt / t_c', 'kappa': 'κ = k_n / P', 'n': 'disks n', 'verlet': 'Verlet distance / r_min',
-          'strain': 'averaging strain'}
+          'record_strain': 'strain between records', 'strain': 'averaging strain'}
 
 
 def load(out):
@@ -173,7 +173,7 @@ def figures(rows, strain_rows, out):
     plt.close(fig)
 
     fig, axes = plt.subplots(1, len(POINTS), figsize=(4.2 * len(POINTS), 3.8))
-    markers = dict(zip(settings, 'osD^v'))
+    markers = dict(zip(settings, 'osD^vx'))
     for ax, point in zip(axes, POINTS):
         conv = converged(rows, point)
         if conv is None:

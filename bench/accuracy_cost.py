@@ -15,7 +15,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 # The scripts' defaults, around which one setting at a time is varied.
-BASE = {'n': 1000, 'dt_fraction': 1 / 50, 'kappa': 1e4, 'verlet': 0.1}
+BASE = {'n': 1000, 'dt_fraction': 1 / 50, 'kappa': 1e4, 'verlet': 0.1, 'record_strain': 0.01}
 # (I, eta) points, with the strain each run lasts and the transient it leaves out (cohesive runs need more).
 POINTS = {
     'I0.2_eta0': {'I': 0.2, 'eta': 0, 'strain': 22, 'transient_strain': 2},
@@ -27,22 +27,25 @@ SWEEPS = {
     'kappa': [1e3, 1e4, 1e5],
     'n': [250, 500, 1000, 2000, 4000],
     'verlet': [0.02, 0.05, 0.1, 0.3, 1.0],
+    'record_strain': [0.002, 0.01, 0.05],
 }
 # The value of each setting that stands for the converged limit (the reference of its sweep). The
-# Verlet distance changes how often the collider runs, not the physics: its reference is the default.
-REFERENCE = {'dt_fraction': 1 / 200, 'kappa': 1e5, 'n': 4000, 'verlet': 0.1}
-VERLET_POINTS = ('I0.2_eta0',)  # a cost-only setting: one point is enough
+# Verlet distance (how often the collider runs) and the recording period (the stresses are integrated
+# at every step whatever it is) change the cost, not the physics: their reference is the default.
+REFERENCE = {'dt_fraction': 1 / 200, 'kappa': 1e5, 'n': 4000, 'verlet': 0.1, 'record_strain': 0.01}
+COST_ONLY = {'verlet', 'record_strain'}
+COST_ONLY_POINTS = ('I0.2_eta0',)  # for the cost-only settings one point is enough
 
 
 def run_dir(runs, point, setting, value):
-    return Path(runs) / point / (f'base' if value == BASE[setting] else f'{setting}{value:g}')
+    return Path(runs) / point / ('base' if value == BASE[setting] else f'{setting}{value:g}')
 
 
 def runs_to_make(runs):
     """(directory, parameters) of every run of the sweep, the shared base run once per point."""
     todo = {}
     for (point, p), (setting, values) in itertools.product(POINTS.items(), SWEEPS.items()):
-        if setting == 'verlet' and point not in VERLET_POINTS:
+        if setting in COST_ONLY and point not in COST_ONLY_POINTS:
             continue
         for v in values:
             todo[run_dir(runs, point, setting, v)] = {**p, **BASE, setting: v}

@@ -20,7 +20,7 @@ SWEEPS = {
     'gp': [0.01, 0.1, 1, 10, 100],
 }
 ETAS = [0, 50]
-TIMEOUT = 300  # s; a healthy run of this size takes 5-60 s
+TIMEOUT = 180  # s; a healthy run of this size takes 5-60 s
 
 
 def run(params, out):

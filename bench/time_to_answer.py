@@ -1,9 +1,9 @@
-"""Time to reach mu* +- 0.005 at I = 0.05, eta = 30, n = 1000, with and without a warm start, both with the
-adaptive run length (target_error), run side by side, one core each. The warm run starts from SOURCE, a
+"""Time to reach mu* +- TARGET (default 0.005) at I = 0.05, eta = 30, n = 1000, with and without a warm start,
+both with the adaptive run length (target_error), run side by side, one core each. The warm run starts from SOURCE, a
 finished plane-shear run at another I (e.g. the accuracy-cost sweep's I = 0.1, eta = 30 base run). Prints
 and writes OUT/time_to_answer.json; the runs stay in RUNS_DIR (resumable).
 
-    /usr/bin/python3 bench/time_to_answer.py SOURCE [RUNS_DIR [OUT_DIR]]      (make time-to-answer)
+    /usr/bin/python3 bench/time_to_answer.py SOURCE [RUNS_DIR [OUT_DIR [TARGET]]]    (make time-to-answer)
 """
 import json
 import os
@@ -39,10 +39,11 @@ def transient(out, starts=(0, 0.5, 1, 2, 4)):
             for t0 in starts}
 
 
-def main(source, runs, out_dir):
-    runs, out_dir = Path(runs), Path(out_dir)
-    cases = {'cold': {**POINT, 'transient_strain': COLD_TRANSIENT},
-             'warm': {**POINT, 'transient_strain': WARM_TRANSIENT, 'start_from': str(Path(source).resolve())}}
+def main(source, runs, out_dir, target):
+    runs, out_dir = Path(runs) / f'target{target:g}', Path(out_dir)
+    point = {**POINT, 'target_error': target}
+    cases = {'cold': {**point, 'transient_strain': COLD_TRANSIENT},
+             'warm': {**point, 'transient_strain': WARM_TRANSIENT, 'start_from': str(Path(source).resolve())}}
     with ThreadPoolExecutor(2) as pool:
         done = dict(zip(cases, pool.map(lambda c: run(runs / c, cases[c]), cases)))
     result = {}
@@ -56,13 +57,13 @@ def main(source, runs, out_dir):
         print(case, json.dumps(result[case]))
     if len(result) == 2:
         result['cpu_ratio_cold_over_warm'] = result['cold']['cpu_s'] / result['warm']['cpu_s']
-        print(f"time to mu* +- {POINT['target_error']}: cold {result['cold']['cpu_s']:.0f} s, warm {result['warm']['cpu_s']:.0f} s, "
+        print(f"time to mu* +- {target}: cold {result['cold']['cpu_s']:.0f} s, warm {result['warm']['cpu_s']:.0f} s, "
               f"ratio {result['cpu_ratio_cold_over_warm']:.2f}")
-    tmp = out_dir / 'time_to_answer.json.tmp'
-    tmp.write_text(json.dumps({'point': POINT, 'source': str(source), **result}, indent=1))
-    tmp.replace(out_dir / 'time_to_answer.json')
+    tmp = out_dir / f'time_to_answer_{target:g}.json.tmp'
+    tmp.write_text(json.dumps({'point': point, 'source': str(source), **result}, indent=1))
+    tmp.replace(out_dir / f'time_to_answer_{target:g}.json')
 
 
 if __name__ == '__main__':
     main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else REPO / 'runs' / 'time_to_answer',
-         sys.argv[3] if len(sys.argv) > 3 else REPO / 'results')
+         sys.argv[3] if len(sys.argv) > 3 else REPO / 'results', float(sys.argv[4]) if len(sys.argv) > 4 else 0.005)
