@@ -26,7 +26,7 @@ SWEEPS = {
     'dt_fraction': [1 / 10, 1 / 20, 1 / 50, 1 / 100, 1 / 200],
     'kappa': [1e3, 1e4, 1e5],
     'n': [250, 500, 1000, 2000, 4000],
-    'verlet': [0.02, 0.05, 0.1, 0.3, 1.0],
+    'verlet': [0.02, 0.05, 0.1, 0.3, 0.5],
     'record_strain': [0.002, 0.01, 0.05],
 }
 # The value of each setting that stands for the converged limit (the reference of its sweep). The

@@ -15,7 +15,8 @@ PARAMETERS = {
     'gp': (1.0, lambda v: 0 < v <= 1e3, 'in (0, 1e3] (units of sqrt(m kn))'),
     'n': (1000, lambda v: 16 <= v <= 10 ** 6 and v == int(v), 'an integer in [16, 1e6]'),
     'dt_fraction': (1 / 50, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (of the binary contact time)'),
-    'verlet': (0.1, lambda v: 0 < v <= 5, 'in (0, 5] (collider sweep distance, in units of the smallest radius)'),
+    # above 0.5 the swept bounds exceed half the cell's thickness in z (YADE's collider refuses)
+    'verlet': (0.1, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (collider sweep distance, in units of the smallest radius)'),
     'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
     'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
     'transient_strain': (2.0, lambda v: v >= 0, '>= 0'),
