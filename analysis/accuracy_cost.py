@@ -9,6 +9,11 @@ The converged mu* of a point: the base run corrected by each setting's reference
 additive, one setting at a time): mu_conv = mu_base + sum_s (mu_ref_s - mu_base), its variance the sum of
 the references' variances plus (1 - k)^2 that of the base, k = the number of settings with a reference.
 The error of a run: sqrt(err^2 + (mu - mu_conv)^2), its statistical and its systematic part.
+
+The statistical errors are the block-averaging errors scaled by each point's replica factor: the scatter
+of the seed replicas (independent packings, otherwise the base run) over their block errors,
+f = sqrt(sum ((mu_i - mean)/err_i)^2 / (k - 1)), when it is above 1 (block averaging misses
+correlations longer than its blocks).
 """
 import csv
 import json
@@ -72,9 +77,25 @@ def converged(rows, point):
     return mu, math.sqrt(var), base
 
 
+def replica_factor(rows, point):
+    """(f, number of replicas): the scatter of the seed replicas in units of their block errors."""
+    reps = [r for r in rows if r['point'] == point and r['setting'] == 'seed']
+    if len(reps) < 3:
+        return float('nan'), len(reps)
+    mu = np.array([r['mu'] for r in reps])
+    err = np.array([r.get('err_block', r['err']) for r in reps])
+    return float(np.sqrt(np.sum(((mu - mu.mean()) / err) ** 2) / (len(reps) - 1))), len(reps)
+
+
 def with_deviations(rows):
-    """Each row gains: dev (from its sweep's reference), z (dev in units of the combined error bar),
+    """Each row gains: err_block (the block-averaging error), err (scaled by the point's replica factor
+    when above 1), dev (from its sweep's reference), z (dev in units of the combined error bar),
     total_err (statistical and systematic, against the point's converged mu*)."""
+    factors = {p: replica_factor(rows, p)[0] for p in {r['point'] for r in rows}}
+    for r in rows:
+        r['err_block'] = r.get('err_block', r['err'])
+        f = factors[r['point']]
+        r['err'] = r['err_block'] * (f if f > 1 else 1.0)
     for r in rows:
         ref = next((q for q in rows if q['point'] == r['point'] and q['setting'] == r['setting']
                     and q['value'] == REFERENCE[r['setting']]), None)
@@ -221,7 +242,7 @@ def main(runs, out):
     rows = with_deviations(sweep_rows(runs))
     strain_rows = [r for p in POINTS for r in averaging_strain_rows(runs, p)]
     transients = [r for p in POINTS for r in transient_rows(runs, p)]
-    cols = ['point', 'setting', 'value', 'mu', 'err', 'dev', 'z', 'total_err', 'nu', 'nu_err', 'cpu_s', 'cpu_shear_s',
+    cols = ['point', 'setting', 'value', 'mu', 'err', 'err_block', 'dev', 'z', 'total_err', 'nu', 'nu_err', 'cpu_s', 'cpu_shear_s',
             'disk_steps_per_s', 'steps', 'n', 'max_overlap', 'strain']
     tmp = out / 'accuracy_cost.csv.tmp'
     with open(tmp, 'w', newline='') as f:
@@ -230,7 +251,9 @@ def main(runs, out):
         w.writerows(rows)
     tmp.replace(out / 'accuracy_cost.csv')
     conv = {p: converged(rows, p) for p in POINTS}
-    head = ['| point | μ*_conv | ± |', '|---|---|---|'] + [f'| {p} | {c[0]:.4f} | {c[1]:.4f} |' for p, c in conv.items() if c]
+    head = ['| point | μ*_conv | ± | replica factor (replicas) |', '|---|---|---|---|']
+    head += [f'| {p} | {c[0]:.4f} | {c[1]:.4f} | {replica_factor(rows, p)[0]:.2f} ({replica_factor(rows, p)[1]}) |'
+             for p, c in conv.items() if c]
     tmp = out / 'accuracy_cost_tables.md.tmp'
     tmp.write_text('\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
     tmp.replace(out / 'accuracy_cost_tables.md')

@@ -15,7 +15,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 # The scripts' defaults, around which one setting at a time is varied.
-BASE = {'n': 1000, 'dt_fraction': 1 / 50, 'kappa': 1e4, 'verlet': 0.1, 'record_strain': 0.01}
+BASE = {'n': 1000, 'dt_fraction': 1 / 50, 'kappa': 1e4, 'verlet': 0.1, 'record_strain': 0.01, 'seed': 1}
 # (I, eta) points, with the strain each run lasts and the transient it leaves out (cohesive runs need more).
 POINTS = {
     'I0.2_eta0': {'I': 0.2, 'eta': 0, 'strain': 22, 'transient_strain': 2},
@@ -28,11 +28,12 @@ SWEEPS = {
     'n': [250, 500, 1000, 2000, 4000],
     'verlet': [0.02, 0.05, 0.1, 0.3, 0.5],
     'record_strain': [0.002, 0.01, 0.05],
+    'seed': [1, 2, 3, 4, 5, 6],  # replicas: the scatter of independent packings checks the error bars
 }
 # The value of each setting that stands for the converged limit (the reference of its sweep). The
 # Verlet distance (how often the collider runs) and the recording period (the stresses are integrated
 # at every step whatever it is) change the cost, not the physics: their reference is the default.
-REFERENCE = {'dt_fraction': 1 / 200, 'kappa': 1e5, 'n': 4000, 'verlet': 0.1, 'record_strain': 0.01}
+REFERENCE = {'dt_fraction': 1 / 200, 'kappa': 1e5, 'n': 4000, 'verlet': 0.1, 'record_strain': 0.01, 'seed': 1}
 COST_ONLY = {'verlet', 'record_strain'}
 COST_ONLY_POINTS = ('I0.2_eta0',)  # for the cost-only settings one point is enough
 

@@ -1,9 +1,11 @@
 """The accuracy-cost analysis on synthetic sweeps with known answers (no YADE)."""
 import math
 
+import numpy as np
+
 import pytest
 
-from analysis.accuracy_cost import BASE, REFERENCE, converged, pareto, with_deviations
+from analysis.accuracy_cost import BASE, REFERENCE, converged, pareto, replica_factor, with_deviations
 
 
 def row(setting, value, mu, err, cpu=1.0, point='p'):
@@ -41,3 +43,17 @@ def test_deviation_in_error_bars_and_total_error_of_each_run():
 def test_pareto_front_keeps_only_undominated_settings():
     pts = [(10, 0.05, 'a'), (20, 0.02, 'b'), (30, 0.03, 'c'), (40, 0.01, 'd'), (5, 0.2, 'e')]
     assert [p[2] for p in pareto(pts)] == ['e', 'a', 'b', 'd']
+
+
+def test_replica_factor_is_one_for_replicas_scattered_as_their_errors_and_scales_them():
+    rng = np.random.default_rng(5)
+    mus = 0.40 + 0.004 * rng.standard_normal(400)
+    rows = [row('seed', k + 1, m, 0.004) for k, m in enumerate(mus)]
+    f, k = replica_factor(rows, 'p')
+    assert k == 400 and f == pytest.approx(1.0, abs=0.1)
+    # replicas scattered 2.5 times their block errors: every error bar of the point is scaled by 2.5
+    rows = [row('seed', k + 1, 0.40 + 2.5 * (m - 0.40), 0.004) for k, m in enumerate(mus)]
+    rows.append(row('kappa', BASE['kappa'], 0.40, 0.004))
+    assert replica_factor(rows, 'p')[0] == pytest.approx(2.5, abs=0.25)
+    kappa = next(r for r in with_deviations(rows) if r['setting'] == 'kappa')
+    assert kappa['err_block'] == 0.004 and kappa['err'] == pytest.approx(0.004 * replica_factor(rows, 'p')[0])
