@@ -10,6 +10,7 @@ import csv
 import json
 import os
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 import sys
 from pathlib import Path
 
@@ -53,17 +54,21 @@ def run_once(params, out):
     return {'outcome': message[-160:]}
 
 
-def main(out_dir, runs_dir):
+def main(out_dir, runs_dir, jobs=2):
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    cases = [(setting, v, eta) for setting, values in SWEEPS.items() for eta in ETAS for v in values]
+
+    def one(case):
+        setting, v, eta = case
+        return {'setting': setting, 'value': v, 'eta': eta,
+                **run({**BASE, 'eta': eta, setting: v}, Path(runs_dir) / f'{setting}{v:g}_eta{eta}')}
+
     rows = []
-    for setting, values in SWEEPS.items():
-        for eta in ETAS:
-            for v in values:
-                params = {**BASE, 'eta': eta, setting: v}
-                r = run(params, Path(runs_dir) / f'{setting}{v:g}_eta{eta}')
-                rows.append({'setting': setting, 'value': v, 'eta': eta, **r})
-                print(json.dumps(rows[-1]), flush=True)
+    with ThreadPoolExecutor(jobs) as pool:  # one run per core
+        for r in pool.map(one, cases):
+            rows.append(r)
+            print(json.dumps(r), flush=True)
     cols = ['setting', 'value', 'eta', 'outcome', 'mu_star', 'mu_star_err', 'nu', 'syy_over_P', 'max_overlap', 'wall_s']
     tmp_csv = out_dir / 'stability.csv.tmp'
     with open(tmp_csv, 'w', newline='') as f:
