@@ -161,7 +161,8 @@ def figures(rows, strain_rows, out):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    settings = list(SWEEPS) + ['strain']
+    import matplotlib.ticker
+    settings = [s for s in SWEEPS if s != 'seed'] + ['strain']  # replicas calibrate the errors, not a setting
     colors = dict(zip(POINTS, ['C0', 'C1', 'C3']))
     fig, axes = plt.subplots(2, len(settings), figsize=(3.2 * len(settings), 6), sharey='row')
     for col, setting in enumerate(settings):
@@ -181,6 +182,7 @@ def figures(rows, strain_rows, out):
         base_value = BASE.get(setting)
         for ax in axes[:, col]:
             ax.set_xscale('log')
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
             if base_value is not None:
                 ax.axvline(base_value, color='0.6', lw=0.8, ls=':')
         axes[0, col].axhline(0, color='k', lw=0.6)
@@ -201,7 +203,7 @@ def figures(rows, strain_rows, out):
             continue
         pts = []
         for r in rows + strain_rows:
-            if r['point'] != point:
+            if r['point'] != point or r['setting'] == 'seed':
                 continue
             e = math.hypot(r['err'], r['mu'] - conv[0]) / conv[0] * 100
             pts.append((r['cpu_s'], e, r['setting'], r['value']))
