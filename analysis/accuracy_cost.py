@@ -147,6 +147,53 @@ def transient_rows(runs, point, starts=(0, 0.25, 0.5, 1, 2, 4, 6)):
     return res
 
 
+def find(rows, point, setting, value):
+    return next((r for r in rows if r['point'] == point and r['setting'] == setting and r['value'] == value), None)
+
+
+def bias(rows, point, setting, value):
+    """The systematic error of one setting's value against its reference, corrected for the noise of the
+    difference of two runs: sqrt(max(dev^2 - err^2 - err_ref^2, 0)); None if either run is missing."""
+    r, ref = find(rows, point, setting, value), find(rows, point, setting, REFERENCE[setting])
+    if r is None or ref is None:
+        return None
+    if r is ref:
+        return 0.0
+    return math.sqrt(max((r['mu'] - ref['mu']) ** 2 - r['err'] ** 2 - ref['err'] ** 2, 0.0))
+
+
+def combinations(rows, point, strains=tuple(2.0 ** np.arange(-1, 11))):
+    """Modelled (cost, error, dt, kappa, n, S) of the combinations of the swept dt, kappa and n with an
+    averaging strain S. Error: the base run's statistical error scaled as 1/sqrt(n S), combined with the
+    biases of the three settings (errors taken as independent and additive). Cost: the base run's
+    preparation and shear CPU per strain, times the ratios measured for each setting on its own."""
+    base = find(rows, point, 'n', BASE['n'])
+    if base is None:
+        return []
+    prep0, shear0 = base['cpu_s'] - base['cpu_shear_s'], base['cpu_shear_s'] / base['strain']
+    nS0 = base['n'] * (base['strain'] - base['transient'])
+    out = []
+    for dt in SWEEPS['dt_fraction']:
+        for kappa in SWEEPS['kappa']:
+            for n in SWEEPS['n']:
+                runs = [find(rows, point, s, v) for s, v in (('dt_fraction', dt), ('kappa', kappa), ('n', n))]
+                biases = [bias(rows, point, s, v) for s, v in (('dt_fraction', dt), ('kappa', kappa), ('n', n))]
+                if None in runs or None in biases:
+                    continue
+                prep = prep0 * np.prod([(r['cpu_s'] - r['cpu_shear_s']) / prep0 for r in runs])
+                shear = shear0 * np.prod([r['cpu_shear_s'] / r['strain'] / shear0 for r in runs])
+                for S in strains:
+                    err = math.sqrt(base['err'] ** 2 * nS0 / (n * S) + sum(b ** 2 for b in biases))
+                    out.append((prep + shear * (base['transient'] + S), err, dt, kappa, n, S))
+    return out
+
+
+def cheapest(combos, target):
+    """The least costly combination whose error is at most target, or None."""
+    ok = [c for c in combos if c[1] <= target]
+    return min(ok) if ok else None
+
+
 def pareto(points):
     """The (cost, error) pairs that no other pair beats in both."""
     front, best = [], math.inf
@@ -199,19 +246,18 @@ def figures(rows, strain_rows, out):
     markers = dict(zip(settings, 'osD^vx'))
     for ax, point in zip(axes, POINTS):
         conv = converged(rows, point)
-        if conv is None:
+        combos = combinations(rows, point)
+        if conv is None or not combos:
             continue
-        pts = []
-        for r in rows + strain_rows:
-            if r['point'] != point or r['setting'] == 'seed':
-                continue
-            e = math.hypot(r['err'], r['mu'] - conv[0]) / conv[0] * 100
-            pts.append((r['cpu_s'], e, r['setting'], r['value']))
-        for setting in settings:
-            sel = [p for p in pts if p[2] == setting]
-            ax.plot([p[0] for p in sel], [p[1] for p in sel], markers[setting], mfc='none', label=LABELS[setting])
-        front = pareto(pts)
-        ax.plot([p[0] for p in front], [p[1] for p in front], 'k-', lw=1, label='Pareto front')
+        scale = 100 / abs(conv[0])
+        ax.plot([c[0] for c in combos], [c[1] * scale for c in combos], '.', color='0.8', ms=3,
+                label='combinations (model)')
+        front = pareto(combos)
+        ax.plot([c[0] for c in front], [c[1] * scale for c in front], 'k-', lw=1, label='Pareto front')
+        for setting in settings[:-1]:  # each measured run: its statistical error and its setting's bias
+            sel = [(r['cpu_s'], math.hypot(r['err'], bias(rows, point, setting, r['value']) or 0.0))
+                   for r in rows if r['point'] == point and r['setting'] == setting]
+            ax.plot([p[0] for p in sel], [p[1] * scale for p in sel], markers[setting], mfc='none', label=LABELS[setting])
         ax.set_xscale('log')
         ax.set_yscale('log')
         ax.set_xlabel('CPU time (s)')
@@ -256,6 +302,12 @@ def main(runs, out):
     head = ['| point | μ*_conv | ± | replica factor (replicas) |', '|---|---|---|---|']
     head += [f'| {p} | {c[0]:.4f} | {c[1]:.4f} | {replica_factor(rows, p)[0]:.2f} ({replica_factor(rows, p)[1]}) |'
              for p, c in conv.items() if c]
+    head += ['', '| point | target error | cheapest: dt/t_c | κ | n | averaging strain | CPU s (model) |', '|---|---|---|---|---|---|---|']
+    for p, c in conv.items():
+        for rel in (0.02, 0.01, 0.005):
+            best = c and cheapest(combinations(rows, p), rel * abs(c[0]))
+            head.append(f'| {p} | {100 * rel:g} % | ' + (' | '.join(f'{x:g}' for x in best[2:]) + f' | {best[0]:.0f} |'
+                                                        if best else 'not reached | | | | |'))
     tmp = out / 'accuracy_cost_tables.md.tmp'
     tmp.write_text('\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
     tmp.replace(out / 'accuracy_cost_tables.md')

@@ -57,3 +57,21 @@ def test_replica_factor_is_one_for_replicas_scattered_as_their_errors_and_scales
     assert replica_factor(rows, 'p')[0] == pytest.approx(2.5, abs=0.25)
     kappa = next(r for r in with_deviations(rows) if r['setting'] == 'kappa')
     assert kappa['err_block'] == 0.004 and kappa['err'] == pytest.approx(0.004 * replica_factor(rows, 'p')[0])
+
+
+def test_cheapest_combination_buys_the_target_with_the_cheapest_unbiased_settings():
+    from analysis.accuracy_cost import SWEEPS, cheapest, combinations
+    # every run: mu* = 0.4 +- 0.004 over 10 strain units after 2 (n = 1000), cost in proportion to
+    # n / dt_fraction * sqrt(kappa) per strain; no setting biases mu*
+    rows = []
+    for setting in ('dt_fraction', 'kappa', 'n'):
+        for v in SWEEPS[setting]:
+            p = {**BASE, setting: v}
+            per_strain = 1e-3 * p['n'] / p['dt_fraction'] * math.sqrt(p['kappa'] / 1e4) / 1e3
+            rows.append({**row(setting, v, 0.40, 0.004 * math.sqrt(1000 / p['n'])), 'strain': 12.0, 'transient': 2.0,
+                         'n': p['n'], 'cpu_shear_s': 12 * per_strain, 'cpu_s': 12 * per_strain + 5.0})
+    best = cheapest(combinations(rows, 'p'), 0.002)
+    cost, err, dt, kappa, n, S = best
+    assert dt == max(SWEEPS['dt_fraction']) and kappa == min(SWEEPS['kappa'])
+    # the error 0.004 at n S = 1000 x 10 halves at n S = 40000: the smallest power of two of S that gets there
+    assert err <= 0.002 and n * S >= 40000 and n * S / 2 < 40000
