@@ -45,6 +45,21 @@ def load(out):
             'transient': s['params']['transient_strain']}
 
 
+def failures(runs):
+    """(point, setting, value, message) of the runs that stopped without a summary: the guard's message."""
+    out = []
+    for point in POINTS:
+        for setting, values in SWEEPS.items():
+            for v in values:
+                d = run_dir(runs, point, setting, v)
+                log = d / 'log.txt'
+                if not (d / 'summary.json').exists() and log.exists():
+                    lines = [l for l in log.read_text().splitlines() if 'unstable' in l.lower() or 'Error' in l]
+                    if lines:
+                        out.append((point, setting, v, lines[-1].strip()[-200:]))
+    return out
+
+
 def series(out):
     """A run's time series, column name -> array."""
     with open(Path(out) / 'timeseries.csv') as f:
@@ -308,6 +323,10 @@ def main(runs, out):
             best = c and cheapest(combinations(rows, p), rel * abs(c[0]))
             head.append(f'| {p} | {100 * rel:g} % | ' + (' | '.join(f'{x:g}' for x in best[2:]) + f' | {best[0]:.0f} |'
                                                         if best else 'not reached | | | | |'))
+    failed = failures(runs)
+    if failed:
+        head += ['', '| point | setting | value | stopped by |', '|---|---|---|---|']
+        head += [f'| {p} | {s} | {v:g} | {m} |' for p, s, v, m in failed]
     tmp = out / 'accuracy_cost_tables.md.tmp'
     tmp.write_text('\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
     tmp.replace(out / 'accuracy_cost_tables.md')

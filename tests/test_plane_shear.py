@@ -145,10 +145,12 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
 
 @pytest.mark.parametrize('arg,message', [('I=-1', 'I = -1.0 is out of range: must be in (0, 1]'),
                                          ('eta=-3', 'eta = -3.0 is out of range'),
-                                         ('n=5', 'n = 5 is out of range')])
+                                         ('n=5', 'n = 5 is out of range'),
+                                         ('eta=30 kappa=1e3', '4 eta d / kappa = 0.12 d, is beyond the 0.1 d of nearly rigid '
+                                                              'grains; kappa must be above 1200')])
 def test_bad_parameter_stops_before_anything_runs(tmp_path, arg, message):
     out = tmp_path / 'bad'
-    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), arg, f'out={out}'], capture_output=True, text=True,
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), *arg.split(), f'out={out}'], capture_output=True, text=True,
                           timeout=120)
     assert proc.returncode != 0
     assert message in proc.stdout + proc.stderr

@@ -4,6 +4,8 @@ from pathlib import Path
 
 from scene_params import check_ranges
 
+MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid (the run-time guard's limit)
+
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
     'I': (0.05, lambda v: 0 < v <= 1, 'in (0, 1]'),
@@ -35,6 +37,11 @@ def check(params):
     full = check_ranges(PARAMETERS, params, 'plane shear')
     if full['transient_strain'] >= full['strain']:
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
+    # an attractive contact rests at N = 0 at the overlap 4 Nc/kn = 4 eta d/kappa: the guard would stop the run
+    if 4 * full['eta'] / full['kappa'] >= MAX_OVERLAP:
+        raise ValueError(f"plane shear: kappa = {full['kappa']:g} with eta = {full['eta']:g}: the force-free overlap of a "
+                         f"cohesive contact, 4 eta d / kappa = {4 * full['eta'] / full['kappa']:.3g} d, is beyond the "
+                         f"{MAX_OVERLAP} d of nearly rigid grains; kappa must be above {4 * full['eta'] / MAX_OVERLAP:g}")
     for k in ('n', 'seed'):
         full[k] = int(full[k])
     if full['start_from']:

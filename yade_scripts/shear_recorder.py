@@ -3,10 +3,11 @@ import math
 
 from yade import O
 
+from shear_params import MAX_OVERLAP
+
 COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_star', 'I_measured', 'nu', 'z',
            'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'kinetic_energy', 'mean_overlap',
            'max_overlap', 'int_sxx', 'int_syy', 'int_sxy', 'int_syx']
-MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid
 
 
 class UnstableRun(RuntimeError):
