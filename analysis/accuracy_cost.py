@@ -26,7 +26,7 @@ import numpy as np
 from analysis.steady import friction_from_stress, steady_window
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
-from accuracy_cost import BASE, POINTS, REFERENCE, SWEEPS, run_dir  # noqa: E402  (the sweep's own definition)
+from accuracy_cost import BASE, POINTS, SWEEPS, reference, run_dir, values  # noqa: E402  (the sweep's own definition)
 
 LABELS = {'dt_fraction': 'dt / t_c', 'kappa': 'κ = k_n / P', 'n': 'disks n', 'verlet': 'Verlet distance / r_min',
           'record_strain': 'strain between records', 'strain': 'averaging strain'}
@@ -49,8 +49,8 @@ def failures(runs):
     """(point, setting, value, message) of the runs that stopped without a summary: the guard's message."""
     out = []
     for point in POINTS:
-        for setting, values in SWEEPS.items():
-            for v in values:
+        for setting in SWEEPS:
+            for v in values(point, setting):
                 d = run_dir(runs, point, setting, v)
                 log = d / 'log.txt'
                 if not (d / 'summary.json').exists() and log.exists():
@@ -71,8 +71,8 @@ def sweep_rows(runs):
     """One row per finished run: point, setting, value and its record."""
     rows = []
     for point in POINTS:
-        for setting, values in SWEEPS.items():
-            for v in values:
+        for setting in SWEEPS:
+            for v in values(point, setting):
                 r = load(run_dir(runs, point, setting, v))
                 if r is not None:
                     rows.append({'point': point, 'setting': setting, 'value': v, **r})
@@ -85,7 +85,7 @@ def converged(rows, point):
     if base is None:
         return None
     refs = [next((r for r in rows if r['point'] == point and r['setting'] == s and r['value'] == v), None)
-            for s, v in REFERENCE.items() if v != BASE[s]]
+            for s, v in ((s, reference(point, s)) for s in SWEEPS) if v != BASE[s]]
     refs = [r for r in refs if r is not None]
     mu = base['mu'] + sum(r['mu'] - base['mu'] for r in refs)
     var = sum(r['err'] ** 2 for r in refs) + (1 - len(refs)) ** 2 * base['err'] ** 2
@@ -113,7 +113,7 @@ def with_deviations(rows):
         r['err'] = r['err_block'] * (f if f > 1 else 1.0)
     for r in rows:
         ref = next((q for q in rows if q['point'] == r['point'] and q['setting'] == r['setting']
-                    and q['value'] == REFERENCE[r['setting']]), None)
+                    and q['value'] == reference(r['point'], r['setting'])), None)
         if ref is not None:
             r['dev'] = r['mu'] - ref['mu']
             both = math.hypot(r['err'], ref['err']) if ref is not r else r['err']
@@ -169,7 +169,7 @@ def find(rows, point, setting, value):
 def bias(rows, point, setting, value):
     """The systematic error of one setting's value against its reference, corrected for the noise of the
     difference of two runs: sqrt(max(dev^2 - err^2 - err_ref^2, 0)); None if either run is missing."""
-    r, ref = find(rows, point, setting, value), find(rows, point, setting, REFERENCE[setting])
+    r, ref = find(rows, point, setting, value), find(rows, point, setting, reference(point, setting))
     if r is None or ref is None:
         return None
     if r is ref:
@@ -188,9 +188,9 @@ def combinations(rows, point, strains=tuple(2.0 ** np.arange(-1, 11))):
     prep0, shear0 = base['cpu_s'] - base['cpu_shear_s'], base['cpu_shear_s'] / base['strain']
     nS0 = base['n'] * (base['strain'] - base['transient'])
     out = []
-    for dt in SWEEPS['dt_fraction']:
-        for kappa in SWEEPS['kappa']:
-            for n in SWEEPS['n']:
+    for dt in values(point, 'dt_fraction'):
+        for kappa in values(point, 'kappa'):
+            for n in values(point, 'n'):
                 runs = [find(rows, point, s, v) for s, v in (('dt_fraction', dt), ('kappa', kappa), ('n', n))]
                 biases = [bias(rows, point, s, v) for s, v in (('dt_fraction', dt), ('kappa', kappa), ('n', n))]
                 if None in runs or None in biases:

@@ -30,10 +30,23 @@ SWEEPS = {
     'record_strain': [0.002, 0.01, 0.05],
     'seed': [1, 2, 3, 4, 5, 6],  # replicas: the scatter of independent packings checks the error bars
 }
-# The value of each setting that stands for the converged limit (the reference of its sweep). The
-# Verlet distance (how often the collider runs) and the recording period (the stresses are integrated
-# at every step whatever it is) change the cost, not the physics: their reference is the default.
-REFERENCE = {'dt_fraction': 1 / 200, 'kappa': 1e5, 'n': 4000, 'verlet': 0.1, 'record_strain': 0.01, 'seed': 1}
+# Settings a point sweeps further: at eta = 30 mu* still moves between kappa = 1e4 and 1e5.
+EXTRA = {'I0.1_eta30': {'kappa': [1e6]}}
+
+
+def values(point, setting):
+    return SWEEPS[setting] + EXTRA.get(point, {}).get(setting, [])
+
+
+def reference(point, setting):
+    """The value that stands for the converged limit (the reference of its sweep): the smallest time step,
+    the stiffest grains, the largest system. The Verlet distance (how often the collider runs) and the
+    recording period (the stresses are integrated at every step whatever it is) change the cost, not the
+    physics, and the replicas are the base run's: their reference is the default."""
+    v = values(point, setting)
+    return {'dt_fraction': min(v), 'kappa': max(v), 'n': max(v)}.get(setting, BASE[setting])
+
+
 COST_ONLY = {'verlet', 'record_strain'}
 COST_ONLY_POINTS = ('I0.2_eta0',)  # for the cost-only settings one point is enough
 
@@ -45,10 +58,10 @@ def run_dir(runs, point, setting, value):
 def runs_to_make(runs):
     """(directory, parameters) of every run of the sweep, the shared base run once per point."""
     todo = {}
-    for (point, p), (setting, values) in itertools.product(POINTS.items(), SWEEPS.items()):
+    for (point, p), setting in itertools.product(POINTS.items(), SWEEPS):
         if setting in COST_ONLY and point not in COST_ONLY_POINTS:
             continue
-        for v in values:
+        for v in values(point, setting):
             todo[run_dir(runs, point, setting, v)] = {**p, **BASE, setting: v}
     return todo
 

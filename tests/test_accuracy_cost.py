@@ -5,7 +5,12 @@ import numpy as np
 
 import pytest
 
-from analysis.accuracy_cost import BASE, REFERENCE, converged, pareto, replica_factor, with_deviations
+from bench.accuracy_cost import reference
+
+from analysis.accuracy_cost import BASE, SWEEPS, converged, pareto, replica_factor, with_deviations
+
+
+REFERENCE = {s: reference('p', s) for s in SWEEPS}  # a point without extra values
 
 
 def row(setting, value, mu, err, cpu=1.0, point='p'):
