@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parent.parent
 BASE = {'I': 0.1, 'n': 200, 'strain': 3, 'transient_strain': 1}
 SWEEPS = {
     'dt_fraction': [1 / 100, 1 / 50, 1 / 20, 1 / 10, 1 / 5, 1 / 3],
-    'gp': [0.01, 0.1, 1, 10, 100],
+    'gp': [0.01, 0.1, 0.3, 1, 3, 10, 100],
 }
 ETAS = [0, 50]
 TIMEOUT = 180  # s; a healthy run of this size takes 5-60 s
