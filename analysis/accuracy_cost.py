@@ -179,8 +179,8 @@ def bias(rows, point, setting, value):
 
 def combinations(rows, point, strains=tuple(2.0 ** np.arange(-1, 11))):
     """Modelled (cost, error, dt, kappa, n, S) of the combinations of the swept dt, kappa and n with an
-    averaging strain S. Error: the base run's statistical error scaled as 1/sqrt(n S), combined with the
-    biases of the three settings (errors taken as independent and additive). Cost: the base run's
+    averaging strain S. Error: the base run's statistical error, times the ratio of the dt and kappa runs'
+    errors to it, scaled as 1/sqrt(n S), combined with the biases of the three settings (errors taken as independent and additive). Cost: the base run's
     preparation and shear CPU per strain, times the ratios measured for each setting on its own."""
     base = find(rows, point, 'n', BASE['n'])
     if base is None:
@@ -197,8 +197,11 @@ def combinations(rows, point, strains=tuple(2.0 ** np.arange(-1, 11))):
                     continue
                 prep = prep0 * np.prod([(r['cpu_s'] - r['cpu_shear_s']) / prep0 for r in runs])
                 shear = shear0 * np.prod([r['cpu_shear_s'] / r['strain'] / shear0 for r in runs])
+                # the noise itself depends on dt and kappa (at eta = 30, kappa = 1e5 is 4 times quieter):
+                # the base error times the measured ratio of each of those runs, then 1/sqrt(n S)
+                noise = base['err'] * np.prod([r['err'] / base['err'] for r in runs[:2]])
                 for S in strains:
-                    err = math.sqrt(base['err'] ** 2 * nS0 / (n * S) + sum(b ** 2 for b in biases))
+                    err = math.sqrt(noise ** 2 * nS0 / (n * S) + sum(b ** 2 for b in biases))
                     out.append((prep + shear * (base['transient'] + S), err, dt, kappa, n, S))
     return out
 
