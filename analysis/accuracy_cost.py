@@ -229,19 +229,21 @@ def figures(rows, strain_rows, out):
     import matplotlib.ticker
     settings = [s for s in SWEEPS if s != 'seed'] + ['strain']  # replicas calibrate the errors, not a setting
     colors = dict(zip(POINTS, ['C0', 'C1', 'C3']))
-    fig, axes = plt.subplots(2, len(settings), figsize=(3.2 * len(settings), 6), sharey='row')
+    fig, axes = plt.subplots(2, len(settings), figsize=(3.2 * len(settings), 6))
     for col, setting in enumerate(settings):
         for point in POINTS:
             sel = sorted((r for r in rows + strain_rows if r['point'] == point and r['setting'] == setting),
                          key=lambda r: r['value'])
             if not sel:
                 continue
-            conv = converged(rows, point)
-            if conv is None:
+            # each setting against its own reference (the averaging strain against the whole base run)
+            base = find(rows, point, 'n', BASE['n'])
+            if base is None:
                 continue
+            ref = [r['mu'] - r['dev'] if 'dev' in r else base['mu'] for r in sel]
             x = [r['value'] for r in sel]
-            axes[0, col].errorbar(x, [(r['mu'] - conv[0]) / conv[0] * 100 for r in sel],
-                                  yerr=[r['err'] / conv[0] * 100 for r in sel], fmt='o-', color=colors[point],
+            axes[0, col].errorbar(x, [(r['mu'] - m) / m * 100 for r, m in zip(sel, ref)],
+                                  yerr=[r['err'] / m * 100 for r, m in zip(sel, ref)], fmt='o-', color=colors[point],
                                   capsize=2, ms=4, label=point.replace('_', ', ').replace('eta', 'η = ').replace('I', 'I = '))
             axes[1, col].plot(x, [r['cpu_s'] for r in sel], 'o-', color=colors[point], ms=4)
         base_value = BASE.get(setting)
@@ -253,7 +255,7 @@ def figures(rows, strain_rows, out):
         axes[0, col].axhline(0, color='k', lw=0.6)
         axes[1, col].set_xlabel(LABELS[setting])
         axes[1, col].set_yscale('log')
-    axes[0, 0].set_ylabel('(μ* − μ*_conv) / μ*_conv  (%)')
+    axes[0, 0].set_ylabel('(μ* − μ*_ref) / μ*_ref  (%)\nref: the sweep\'s converged end')
     axes[1, 0].set_ylabel('CPU time of the run (s)')
     axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
