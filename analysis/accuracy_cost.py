@@ -111,6 +111,7 @@ def with_deviations(rows):
         r['err_block'] = r.get('err_block', r['err'])
         f = factors[r['point']]
         r['err'] = r['err_block'] * (f if f > 1 else 1.0)
+    conv = {p: converged(rows, p) for p in factors}  # once per point, from the scaled errors
     for r in rows:
         ref = next((q for q in rows if q['point'] == r['point'] and q['setting'] == r['setting']
                     and q['value'] == reference(r['point'], r['setting'])), None)
@@ -118,9 +119,8 @@ def with_deviations(rows):
             r['dev'] = r['mu'] - ref['mu']
             both = math.hypot(r['err'], ref['err']) if ref is not r else r['err']
             r['z'] = r['dev'] / both if ref is not r else 0.0
-        conv = converged(rows, r['point'])
-        if conv is not None:
-            r['total_err'] = math.hypot(r['err'], r['mu'] - conv[0])
+        if conv[r['point']] is not None:
+            r['total_err'] = math.hypot(r['err'], r['mu'] - conv[r['point']][0])
     return rows
 
 
@@ -147,19 +147,25 @@ def averaging_strain_rows(runs, point, lengths=(0.5, 1, 2, 4, 8, 16, 32)):
     return rows
 
 
+def mu_from_strains(out, starts):
+    """{start strain: mu* averaged from it to the end of the run}: what the transient still changes
+    (a start that leaves fewer than 32 records is left out)."""
+    s = series(out)
+    res = {}
+    for t0 in starts:
+        window = steady_window(s['strain'], t0)
+        if len(window) >= 32:
+            res[t0] = friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], window)
+    return res
+
+
 def transient_rows(runs, point, starts=(0, 0.25, 0.5, 1, 2, 4, 6)):
     """mu* of the base run averaged from each start strain to its end: how long the transient is."""
     out = run_dir(runs, point, 'n', BASE['n'])
     if load(out) is None:
         return []
-    s = series(out)
-    res = []
-    for t0 in starts:
-        window = steady_window(s['strain'], t0)
-        if len(window) >= 32:
-            f = friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], window)
-            res.append({'point': point, 'from_strain': t0, 'mu': f['mean'], 'err': f['err']})
-    return res
+    return [{'point': point, 'from_strain': t0, 'mu': f['mean'], 'err': f['err']}
+            for t0, f in mu_from_strains(out, starts).items()]
 
 
 def find(rows, point, setting, value):

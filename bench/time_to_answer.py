@@ -6,37 +6,24 @@ and writes OUT/time_to_answer.json; the runs stay in RUNS_DIR (resumable).
     /usr/bin/python3 bench/time_to_answer.py SOURCE [RUNS_DIR [OUT_DIR [TARGET]]]    (make time-to-answer)
 """
 import json
-import os
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
+from analysis.accuracy_cost import mu_from_strains  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
 COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
-WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact, see 'transient')
+WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact: 'mu_from_strain')
 
 
-def run(out, params):
-    if not (out / 'summary.json').exists():
-        out.mkdir(parents=True, exist_ok=True)
-        with open(out / 'log.txt', 'a') as log:
-            subprocess.call([str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', str(REPO / 'yade_scripts' / 'plane_shear.py'),
-                             *[f'{k}={v}' for k, v in params.items()], f'out={out}'],
-                            stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_NUM_THREADS='1'))
+def finished(out, params):
+    """Run plane shear in `out` (accuracy_cost.run: one core, log.txt) unless done; its summary or None."""
+    run(out, params)
     f = out / 'summary.json'
     return json.loads(f.read_text()) if f.exists() else None
-
-
-def transient(out, starts=(0, 0.5, 1, 2, 4)):
-    """mu* averaged from each start strain to the end of the run: what the transient still changes."""
-    sys.path.insert(0, str(REPO))
-    from analysis.accuracy_cost import series
-    from analysis.steady import friction_from_stress, steady_window
-    s = series(out)
-    return {t0: friction_from_stress(s['time'], s['int_sxy'], s['int_syy'], steady_window(s['strain'], t0))['mean']
-            for t0 in starts}
 
 
 def main(source, runs, out_dir, target):
@@ -45,7 +32,7 @@ def main(source, runs, out_dir, target):
     cases = {'cold': {**point, 'transient_strain': COLD_TRANSIENT},
              'warm': {**point, 'transient_strain': WARM_TRANSIENT, 'start_from': str(Path(source).resolve())}}
     with ThreadPoolExecutor(2) as pool:
-        done = dict(zip(cases, pool.map(lambda c: run(runs / c, cases[c]), cases)))
+        done = dict(zip(cases, pool.map(lambda c: finished(runs / c, cases[c]), cases)))
     result = {}
     for case, s in done.items():
         if s is None:
@@ -53,7 +40,7 @@ def main(source, runs, out_dir, target):
             continue
         result[case] = {'mu_star': s['mu_star']['mean'], 'err': s['mu_star']['err'], 'reached': s['stopped_at_target'],
                         'strain': s['strain_reached'], 'cpu_s': s['cpu_time_s'], 'cpu_shear_s': s['cpu_time_shear_s'],
-                        'mu_from_strain': transient(runs / case)}
+                        'mu_from_strain': {t0: f['mean'] for t0, f in mu_from_strains(runs / case, (0, 0.5, 1, 2, 4)).items()}}
         print(case, json.dumps(result[case]))
     if len(result) == 2:
         result['cpu_ratio_cold_over_warm'] = result['cold']['cpu_s'] / result['warm']['cpu_s']
