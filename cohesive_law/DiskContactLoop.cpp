@@ -1,5 +1,6 @@
 #include "DiskContactLoop.hpp"
 #include "CohesiveTensile.hpp"
+#include "cohesive_tensile_kernel.h"
 
 #include <core/Scene.hpp>
 #include <core/State.hpp>
@@ -25,12 +26,81 @@ namespace {
 	Real radius(const Body& b) { return static_cast<const Sphere*>(b.shape.get())->radius; }
 }
 
+// The compact copy follows the container: an entry is (re)loaded where the container holds another interaction
+// at that index (the collider adds at the end; an erase moves the last one into the gap).
+void DiskContactLoop::syncContacts()
+{
+	InteractionContainer& container = *scene->interactions;
+	const size_t          size      = container.size();
+	if (contacts.size() > size) contacts.resize(size);
+	contacts.reserve(size);
+	for (size_t i = 0; i < size; i++) {
+		const shared_ptr<Interaction>& I = container[i];
+		if (i == contacts.size()) contacts.emplace_back();
+		if (contacts[i].I != I) load(contacts[i], I);
+	}
+}
+
+void DiskContactLoop::load(Contact& c, const shared_ptr<Interaction>& I)
+{
+	c.I        = I;
+	c.id1      = I->getId1();
+	c.id2      = I->getId2();
+	c.cellDist = I->cellDist;
+	c.geom     = nullptr;
+	c.phys     = nullptr;
+	if (!I->isReal()) return;
+	c.geom = dynamic_cast<ScGeom*>(I->geom.get());
+	c.phys = dynamic_cast<CohesiveTensilePhys*>(I->phys.get());
+	if (!c.geom || !c.phys)
+		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(c.id1) + "+#" + std::to_string(c.id2)
+		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
+	const CohesiveTensilePhys& p = *c.phys;
+	c.kn            = p.kn;
+	c.ks            = p.ks;
+	c.zeta          = p.zeta;
+	c.pullOff       = p.pullOff;
+	c.frictionCoeff = p.frictionCoeff;
+	c.prevHdot      = p.prevHdot;
+	c.nx            = c.geom->normal[0];
+	c.ny            = c.geom->normal[1];
+	c.shearX        = p.shearForce[0];
+	c.shearY        = p.shearForce[1];
+}
+
+void DiskContactLoop::makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny)
+{
+	const Body* b1 = Body::byId(c.id1, scene).get();
+	const Body* b2 = Body::byId(c.id2, scene).get();
+	checkDisk(*b1);
+	checkDisk(*b2);
+	auto g     = shared_ptr<ScGeom>(new ScGeom);
+	g->radius1 = r1;
+	g->radius2 = r2;
+	g->normal  = Vector3r(nx, ny, 0);
+	c.I->geom  = g;
+	c.I->phys  = CohesiveTensilePhys::between(
+                static_cast<const CohesiveTensileMat&>(*b1->material),
+                static_cast<const CohesiveTensileMat&>(*b2->material),
+                massForCollision(c.id1, scene),
+                massForCollision(c.id2, scene));
+	c.I->iterMadeReal = scene->iter;
+	load(c, c.I);
+}
+
+void DiskContactLoop::endContact(Contact& c)
+{
+	scene->interactions->requestErase(c.I);
+	c.geom = nullptr;
+	c.phys = nullptr;
+}
+
 void DiskContactLoop::action()
 {
+	namespace law           = cohesive_tensile;
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
 	const Real     dt       = scene->dt;
-	Matrix3r       sigma    = Matrix3r::Zero();
 	if (scene->bodies->size() != checkedBodies) { // every body once (the casts below are static), then each new contact
 		for (const auto& b : *scene->bodies)
 			if (b) checkDisk(*b);
@@ -40,99 +110,129 @@ void DiskContactLoop::action()
 	// scene->forces once: far fewer pointer chases than through Body and State for every contact
 	const size_t nBodies = scene->bodies->size();
 	disks.resize(nBodies);
-	bodyForces.assign(nBodies, Vector3r::Zero());
-	bodyTorques.assign(nBodies, Vector3r::Zero());
+	loads.assign(nBodies, Load { 0, 0, 0 });
 	// on the way, the kinetic stress relative to the mean flow about the centre of mass (see
 	// PlaneShearController): with u = v - velGrad x, sum m v' v'^T = sum m u u^T - M u_cm u_cm^T
-	const Matrix3r& velGrad = scene->cell->velGrad;
-	Real            mass    = 0;
-	Vector3r        mu      = Vector3r::Zero();
-	Matrix3r        muu     = Matrix3r::Zero();
+	const Matrix3r& L    = scene->cell->velGrad;
+	Real            mass = 0, mux = 0, muy = 0, muxx = 0, muxy = 0, muyy = 0;
+	const bool      kinetic = sumStress && periodic;
 	for (size_t id = 0; id < nBodies; id++) {
 		const Body* b = (*scene->bodies)[id].get();
 		if (!b) {
-			disks[id] = Disk { Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero(), -1 };
+			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };
 			continue;
 		}
 		const State& st = *b->state;
-		disks[id]       = Disk { st.pos, st.vel, st.angVel, radius(*b) };
-		if (sumStress && periodic && b->isDynamic()) {
-			const Vector3r u = st.vel - velGrad * st.pos;
-			mass += st.mass;
-			mu += st.mass * u;
-			muu += st.mass * u * u.transpose();
+		disks[id]       = Disk { st.pos[0], st.pos[1], st.vel[0], st.vel[1], st.angVel[2], radius(*b) };
+		if (kinetic && b->isDynamic()) {
+			const Real m = st.mass, ux = st.vel[0] - L(0, 0) * st.pos[0] - L(0, 1) * st.pos[1],
+			           uy = st.vel[1] - L(1, 0) * st.pos[0] - L(1, 1) * st.pos[1];
+			mass += m;
+			mux += m * ux;
+			muy += m * uy;
+			muxx += m * ux * ux;
+			muxy += m * ux * uy;
+			muyy += m * uy * uy;
 		}
 	}
-	for (const auto& I : *scene->interactions) {
-		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
+	Real sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
+	syncContacts();
+	for (Contact& c : contacts) {
+		const Body::id_t id1 = c.id1, id2 = c.id2;
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
-			scene->interactions->requestErase(I);
+			endContact(c);
 			continue;
 		}
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		const Vector3i& cd      = I->cellDist;
-		const bool      across  = periodic && (cd[0] || cd[1] || cd[2]); // most contacts are inside the cell
-		const Vector3r shift2   = across ? Vector3r(hSize * cd.cast<Real>()) : Vector3r::Zero();
-		const Vector3r branch   = s2.pos + shift2 - s1.pos;
-		const bool     wasReal  = I->isReal();
-		auto*          geom     = static_cast<ScGeom*>(I->geom.get());
-		const Real     r1       = s1.radius;
-		const Real     r2       = s2.radius;
-		const Real     distSq   = branch.squaredNorm();
+		const Vector3i& cd     = c.cellDist;
+		const bool      across = periodic && (cd[0] || cd[1] || cd[2]); // most contacts are inside the cell
+		Real            bx = s2.x - s1.x, by = s2.y - s1.y;               // branch from 1 to 2
+		Real            dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;         // velocity of 2's image relative to 1
+		if (across) {
+			const Vector3r shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
+			bx += shift[0];
+			by += shift[1];
+			dvx += shiftVel[0];
+			dvy += shiftVel[1];
+		}
+		const bool wasReal = c.phys;
+		const Real r1 = s1.radius, r2 = s2.radius;
+		const Real distSq = bx * bx + by * by;
 		if (!wasReal && distSq > (r1 + r2) * (r1 + r2)) continue; // still apart: a potential contact
-		const Real     dist     = std::sqrt(distSq);
-		const Vector3r n        = branch / dist;
-		const Real     h        = r1 + r2 - dist;
+		const Real dist = std::sqrt(distSq);
+		const Real nx = bx / dist, ny = by / dist;
+		const Real h  = r1 + r2 - dist;
 		if (!(h > 0)) { // the contact ends: no force at a distance
-			if (wasReal) scene->interactions->requestErase(I);
+			if (wasReal) endContact(c);
 			continue;
 		}
-		if (!wasReal) {
-			const Body* b1 = Body::byId(id1, scene).get();
-			const Body* b2 = Body::byId(id2, scene).get();
-			checkDisk(*b1);
-			checkDisk(*b2);
-			auto g = shared_ptr<ScGeom>(new ScGeom);
-			g->radius1 = r1;
-			g->radius2 = r2;
-			g->normal  = n;
-			I->geom    = g;
-			geom       = g.get();
-			I->phys    = CohesiveTensilePhys::between(
-                                static_cast<const CohesiveTensileMat&>(*b1->material),
-                                static_cast<const CohesiveTensileMat&>(*b2->material),
-                                massForCollision(id1, scene),
-                                massForCollision(id2, scene));
-			I->iterMadeReal = scene->iter;
+		if (!wasReal) makeReal(c, r1, r2, nx, ny);
+		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
+		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
+		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
+		const Real tx = c.shearX, ty = c.shearY;
+		c.shearX = tx - ty * turn;
+		c.shearY = ty + tx * turn;
+		c.nx     = nx;
+		c.ny     = ny;
+		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
+		const Real alpha = (r1 + r2) / (r1 + r2 - h);
+		const Real spin  = r1 * s1.spin + r2 * s2.spin;
+		const Real rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
+		const Real rvn = rvx * nx + rvy * ny;
+		const Real incX = (rvx - rvn * nx) * dt, incY = (rvy - rvn * ny) * dt;
+		// the law (as CohesiveTensilePhys::updateForces, on this compact copy)
+		const Real hdotHalf = -(dvx * nx + dvy * ny);
+		const Real hdot     = extrapolateRate ? law::overlap_rate_now(hdotHalf, c.prevHdot) : hdotHalf;
+		c.prevHdot          = hdotHalf;
+		const Real N        = law::normal_force(c.kn, c.zeta, c.pullOff, h, hdot);
+		c.shearX -= c.ks * incX;
+		c.shearY -= c.ks * incY;
+		const Real scale = law::coulomb_scale(c.shearX * c.shearX + c.shearY * c.shearY, law::coulomb_limit(c.frictionCoeff, c.kn, h));
+		c.shearX *= scale;
+		c.shearY *= scale;
+		const Real fx = -N * nx - c.shearX, fy = -N * ny - c.shearY; // on body 1
+		const Real nxf = nx * fy - ny * fx;                           // z of n x f
+		loads[id1].fx += fx;
+		loads[id1].fy += fy;
+		loads[id1].torque += (r1 - 0.5 * h) * nxf;
+		loads[id2].fx -= fx;
+		loads[id2].fy -= fy;
+		loads[id2].torque += (r2 - 0.5 * h) * nxf;
+		if (sumStress) {
+			sxx -= fx * bx;
+			sxy -= fx * by;
+			syx -= fy * bx;
+			syy -= fy * by;
 		}
-		auto* phys = static_cast<CohesiveTensilePhys*>(I->phys.get());
-		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute (a disk's spin is along z, normal to n,
-		// so the twist about n is zero)
-		const Vector3r rotationAxis = wasReal ? Vector3r(geom->normal.cross(n)) : Vector3r::Zero();
-		geom->normal                = n;
-		geom->penetrationDepth      = h;
-		geom->contactPoint          = s1.pos + (r1 - 0.5 * h) * n;
-		const Vector3r shiftVel     = across ? scene->cell->intrShiftVel(cd) : Vector3r::Zero();
-		const Real     alpha        = (r1 + r2) / (r1 + r2 - h); // YADE's anti-ratcheting branch lengths
-		Vector3r       relVel       = alpha * (s2.vel - s1.vel + shiftVel) + s2.angVel.cross(-r2 * n) - s1.angVel.cross(r1 * n);
-		geom->shearInc              = (relVel - n.dot(relVel) * n) * dt;
-
-		phys->shearForce -= phys->shearForce.cross(rotationAxis); // keep T in the contact plane as it turns
-		const Vector3r f1 = phys->updateForces(h, n, -(s2.vel - s1.vel + shiftVel).dot(n), geom->shearInc, extrapolateRate); // on body 1
-		bodyForces[id1] += f1;
-		bodyForces[id2] -= f1;
-		bodyTorques[id1] += (r1 - 0.5 * h) * n.cross(f1);
-		bodyTorques[id2] += (r2 - 0.5 * h) * n.cross(f1);
-		if (sumStress) sigma -= f1 * branch.transpose();
+		// for everyone who reads the contacts (recorders, other engines, saved states)
+		ScGeom& g             = *c.geom;
+		g.normal              = Vector3r(nx, ny, 0);
+		g.penetrationDepth    = h;
+		g.contactPoint        = Vector3r(s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, 0);
+		g.shearInc            = Vector3r(incX, incY, 0);
+		CohesiveTensilePhys& p = *c.phys;
+		p.prevHdot            = c.prevHdot;
+		p.elasticNormalForce  = law::elastic_normal_force(c.kn, h);
+		p.totalNormalForce    = N;
+		p.isAttractive        = N < 0;
+		p.normalForce         = Vector3r(N * nx, N * ny, 0);
+		p.shearForce          = Vector3r(c.shearX, c.shearY, 0);
 	}
 	for (size_t id = 0; id < nBodies; id++) {
-		if (bodyForces[id] != Vector3r::Zero()) scene->forces.addForce(id, bodyForces[id]);
-		if (bodyTorques[id] != Vector3r::Zero()) scene->forces.addTorque(id, bodyTorques[id]);
+		const Load& l = loads[id];
+		if (l.fx != 0 || l.fy != 0) scene->forces.addForce(id, Vector3r(l.fx, l.fy, 0));
+		if (l.torque != 0) scene->forces.addTorque(id, Vector3r(0, 0, l.torque));
 	}
 	if (sumStress) {
-		contactStressSum = sigma;
-		kineticStressSum = mass > 0 ? Matrix3r(muu - mu * mu.transpose() / mass) : Matrix3r::Zero();
-		stressIter       = scene->iter;
+		contactStressSum << sxx, sxy, 0, syx, syy, 0, 0, 0, 0;
+		kineticStressSum = Matrix3r::Zero();
+		if (mass > 0) {
+			kineticStressSum(0, 0) = muxx - mux * mux / mass;
+			kineticStressSum(0, 1) = kineticStressSum(1, 0) = muxy - mux * muy / mass;
+			kineticStressSum(1, 1) = muyy - muy * muy / mass;
+		}
+		stressIter = scene->iter;
 	}
 }
 

@@ -5,7 +5,11 @@
 // stress (contact and kinetic) on the way, which the shear cell would otherwise compute in second loops.
 #pragma once
 
+#include "CohesiveTensile.hpp"
+
 #include <core/GlobalEngine.hpp>
+#include <core/Interaction.hpp>
+#include <pkg/dem/ScGeom.hpp>
 #include <lib/base/Math.hpp>
 
 namespace yade {
@@ -16,13 +20,34 @@ public:
 
 private:
 	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat (again when the count changes)
+	// The loop works in the plane (x, y; spin about z) on compact arrays: YADE's Vector3r operations do not inline
+	// in this build, and the per-interaction heap objects no longer fit in the cache at a few thousand disks.
 	struct Disk {
-		Vector3r pos, vel, angVel;
-		Real     radius; // < 0: no body with this id
+		Real x, y, vx, vy, spin;
+		Real radius; // < 0: no body with this id
 	};
-	std::vector<Disk>     disks;   // this step's state of every body, by id
-	std::vector<Vector3r> bodyForces;  // this step's contact forces, by id
-	std::vector<Vector3r> bodyTorques; // and torques
+	std::vector<Disk> disks; // this step's state of every body, by id
+	struct Load {
+		Real fx, fy, torque;
+	};
+	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
+	// Every interaction of the container, in its order, with what the loop reads of it: a compact array read in
+	// sequence instead of three heap objects per interaction (Interaction, ScGeom, physics). The law steps this
+	// copy; the ScGeom and the physics are written every step (everything else reads them), never read back.
+	struct Contact {
+		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction in the cache
+		ScGeom*                 geom; // null: a potential contact
+		CohesiveTensilePhys*    phys;
+		Body::id_t              id1, id2;
+		Vector3i                cellDist;
+		Real                    kn, ks, zeta, pullOff, frictionCoeff; // the physics' constants
+		Real                    prevHdot, nx, ny, shearX, shearY;     // and its state: rate, normal, elastic T
+	};
+	std::vector<Contact> contacts;
+	void                 syncContacts();
+	void                 load(Contact& c, const shared_ptr<Interaction>& I);
+	void                 makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny);
+	void                 endContact(Contact& c);
 
 public:
 	// clang-format off
