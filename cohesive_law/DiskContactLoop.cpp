@@ -1,6 +1,7 @@
 #include "DiskContactLoop.hpp"
 #include "CohesiveTensile.hpp"
 #include "cohesive_tensile_kernel.h"
+#include "prefetch_bodies.h"
 
 #include <core/Scene.hpp>
 #include <core/State.hpp>
@@ -116,8 +117,10 @@ void DiskContactLoop::action()
 	const Matrix3r& L    = scene->cell->velGrad;
 	Real            mass = 0, mux = 0, muy = 0, muxx = 0, muxy = 0, muyy = 0;
 	const bool      kinetic = sumStress && periodic;
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
 	for (size_t id = 0; id < nBodies; id++) {
-		const Body* b = (*scene->bodies)[id].get();
+		prefetchBodies(bodies, id);
+		const Body* b = bodies[id].get();
 		if (!b) {
 			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };
 			continue;

@@ -1,5 +1,7 @@
 #include "DiskNewtonIntegrator.hpp"
 
+#include "prefetch_bodies.h"
+
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 
@@ -10,6 +12,22 @@
 namespace yade {
 
 YADE_PLUGIN((DiskNewtonIntegrator));
+
+namespace {
+	// cos and sin of a half turn a: by their series where |a| < 0.01 (the error, below a^8/8!, is under 1e-20; a step
+	// turns a disk by ~1e-4 rad), else by the library; the library's sincos was 4 % of a step
+	void halfTurn(Real a, Real& c, Real& s)
+	{
+		if (math::abs(a) < 0.01) {
+			const Real a2 = a * a;
+			c             = 1 - a2 * (1. / 2) * (1 - a2 * (1. / 12) * (1 - a2 * (1. / 30)));
+			s             = a * (1 - a2 * (1. / 6) * (1 - a2 * (1. / 20) * (1 - a2 * (1. / 42))));
+		} else {
+			c = std::cos(a);
+			s = std::sin(a);
+		}
+	}
+}
 
 void DiskNewtonIntegrator::action()
 {
@@ -35,8 +53,12 @@ void DiskNewtonIntegrator::action()
 	else
 		maxVelocitySq = 0;
 
-	constexpr unsigned disk = State::DOF_Z | State::DOF_RX | State::DOF_RY;
-	for (const auto& b : *scene->bodies) {
+	constexpr unsigned                   disk   = State::DOF_Z | State::DOF_RX | State::DOF_RY;
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
+	Real                                 maxDisplacementFlag = 0; // as NewtonIntegrator::saveMaximaDisplacement
+	for (size_t id = 0; id < bodies.size(); id++) {
+		prefetchBodies(bodies, id);
+		const Body* b = bodies[id].get();
 		if (!b) continue;
 		if (b->isClump() || b->isClumpMember()) throw std::runtime_error("DiskNewtonIntegrator: clumps are not supported.");
 		State*     s     = b->state.get();
@@ -45,8 +67,8 @@ void DiskNewtonIntegrator::action()
 			if (unsigned(s->blockedDOFs) != disk)
 				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(b->getId())
 				                         + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
-			const Vector3r& f = scene->forces.getForce(b->getId());
-			const Vector3r& m = scene->forces.getTorque(b->getId());
+			const Vector3r& f = scene->forces.getForce(id);
+			const Vector3r& m = scene->forces.getTorque(id);
 			s->vel[0] += dt * (f[0] / s->mass + gravity[0]);
 			s->vel[1] += dt * (f[1] / s->mass + gravity[1]);
 			s->angVel[2] += dt * m[2] / s->inertia[2];
@@ -57,20 +79,25 @@ void DiskNewtonIntegrator::action()
 			s->vel[2] += dV(2, 0) * s->pos[0] + dV(2, 1) * s->pos[1] + dV(2, 2) * s->pos[2];
 			s->angVel[2] += dSpinZ;
 		}
-		s->pos += s->vel * dt;
-		const Real angle = s->angVel[2] * dt; // rotation about z
-		if (angle != 0) {
-			s->ori = Quaternionr(std::cos(0.5 * angle), 0, 0, std::sin(0.5 * angle)) * s->ori;
-			s->ori.normalize();
+		s->pos[0] += s->vel[0] * dt;
+		s->pos[1] += s->vel[1] * dt;
+		s->pos[2] += s->vel[2] * dt;
+		const Real half = 0.5 * s->angVel[2] * dt; // half the rotation about z
+		if (half != 0) {
+			Real c, sn;
+			halfTurn(half, c, sn);
+			Quaternionr& q = s->ori; // (c, 0, 0, sn) * q, normalized
+			const Real w = c * q.w() - sn * q.z(), x = c * q.x() - sn * q.y(), y = c * q.y() + sn * q.x(), z = c * q.z() + sn * q.w();
+			const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
+			q            = Quaternionr(k * w, k * x, k * y, k * z);
 		}
-		saveMaximaDisplacement(b);
+		if (b->bound) { // how far the body is from where the collider last saw it, in units of its sweep length
+			const Vector3r& ref  = b->bound->refPos;
+			const Real      disp = math::max(math::abs(s->pos[0] - ref[0]), math::max(math::abs(s->pos[1] - ref[1]), math::abs(s->pos[2] - ref[2])));
+			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < b->bound->sweepLength) ? Real(0.5) : Real(2));
+		}
 	}
-#ifdef YADE_OPENMP
-	for (const Real& v : threadMaxVelocitySq)
-		maxVelocitySq = math::max(maxVelocitySq, v);
-	for (Real& v : threadMaxVelocitySq)
-		v = 0;
-#endif
+	maxVelocitySq = math::max(maxVelocitySq, maxDisplacementFlag);
 	if (periodic) {
 		prevCellSize = cell.getSize();
 		prevVelGrad = cell.prevVelGrad = cell.velGrad;
