@@ -27,21 +27,6 @@ namespace {
 	Real radius(const Body& b) { return static_cast<const Sphere*>(b.shape.get())->radius; }
 }
 
-// The compact copy follows the container: an entry is (re)loaded where the container holds another interaction
-// at that index (the collider adds at the end; an erase moves the last one into the gap).
-void DiskContactLoop::syncContacts()
-{
-	InteractionContainer& container = *scene->interactions;
-	const size_t          size      = container.size();
-	if (contacts.size() > size) contacts.resize(size);
-	contacts.reserve(size);
-	for (size_t i = 0; i < size; i++) {
-		const shared_ptr<Interaction>& I = container[i];
-		if (i == contacts.size()) contacts.emplace_back();
-		if (contacts[i].I != I) load(contacts[i], I);
-	}
-}
-
 void DiskContactLoop::load(Contact& c, const shared_ptr<Interaction>& I)
 {
 	c.I        = I;
@@ -139,8 +124,15 @@ void DiskContactLoop::action()
 		}
 	}
 	Real sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
-	syncContacts();
-	for (Contact& c : contacts) {
+	// the compact copy follows the container: an entry is (re)loaded where the container holds another
+	// interaction at its index (the collider adds at the end; an erase moves the last one into the gap)
+	InteractionContainer& container = *scene->interactions;
+	const size_t          nContacts = container.size();
+	contacts.resize(nContacts);
+	for (size_t i = 0; i < nContacts; i++) {
+		Contact&                       c = contacts[i];
+		const shared_ptr<Interaction>& I = container[i];
+		if (c.I != I) load(c, I);
 		const Body::id_t id1 = c.id1, id2 = c.id2;
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
 			endContact(c);

@@ -44,7 +44,6 @@ private:
 		Real                    prevHdot, nx, ny, shearX, shearY;     // and its state: rate, normal, elastic T
 	};
 	std::vector<Contact> contacts;
-	void                 syncContacts();
 	void                 load(Contact& c, const shared_ptr<Interaction>& I);
 	void                 makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny);
 	void                 endContact(Contact& c);
