@@ -1,10 +1,13 @@
 """Time to reach mu* +- TARGET (default 0.005) at I = 0.05, eta = 30, n = 1000, with and without a warm start,
 both with the adaptive run length (target_error), run side by side, one core each. The warm run starts from SOURCE, a
 finished plane-shear run at another I (e.g. the accuracy-cost sweep's I = 0.1, eta = 30 base run). Prints
-and writes OUT/time_to_answer.json; the runs stay in RUNS_DIR (resumable).
+and writes OUT/time_to_answer_TARGET.json; the runs stay in RUNS_DIR (resumable). With --no-run, the runs are
+not started or resumed: a run that has not finished is reported as far as it got (its error of mu* so far, and
+the strain it would need at that rate, err ~ 1/sqrt(averaging strain)).
 
-    /usr/bin/python3 bench/time_to_answer.py SOURCE [RUNS_DIR [OUT_DIR [TARGET]]]    (make time-to-answer)
+    /usr/bin/python3 bench/time_to_answer.py [--no-run] SOURCE [RUNS_DIR [OUT_DIR [TARGET]]]    (make time-to-answer)
 """
+import csv
 import json
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -14,6 +17,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
 from analysis.accuracy_cost import mu_from_strains  # noqa: E402
+from analysis.steady import friction_from_stress, steady_window  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
 COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
 WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact: 'mu_from_strain')
@@ -26,23 +30,42 @@ def finished(out, params):
     return json.loads(f.read_text()) if f.exists() else None
 
 
-def main(source, runs, out_dir, target):
+def so_far(out, transient, target):
+    """An unfinished run as far as it got: strain, wall time (from its log), mu* and its error over the
+    window after `transient`, and the strain that would bring the error to `target` at the same rate."""
+    rows = list(csv.DictReader(open(out / 'timeseries.csv')))
+    cols = {k: [float(r[k]) for r in rows] for k in ('strain', 'time', 'int_sxy', 'int_syy')}
+    f = friction_from_stress(cols['time'], cols['int_sxy'], cols['int_syy'], steady_window(cols['strain'], transient))
+    strain = cols['strain'][-1]
+    wall = [float(l.split('(')[1].split()[0]) for l in open(out / 'log.txt') if l.startswith('strain ')]
+    return {'finished': False, 'strain': strain, 'wall_s': wall[-1] if wall else None, 'mu_star': f['mean'], 'err': f['err'],
+            'strain_needed': transient + (strain - transient) * (f['err'] / target) ** 2}
+
+
+def main(source, runs, out_dir, target, start_runs=True):
     runs, out_dir = Path(runs) / f'target{target:g}', Path(out_dir)
     point = {**POINT, 'target_error': target}
     cases = {'cold': {**point, 'transient_strain': COLD_TRANSIENT},
              'warm': {**point, 'transient_strain': WARM_TRANSIENT, 'start_from': str(Path(source).resolve())}}
-    with ThreadPoolExecutor(2) as pool:
-        done = dict(zip(cases, pool.map(lambda c: finished(runs / c, cases[c]), cases)))
+    if start_runs:
+        with ThreadPoolExecutor(2) as pool:
+            done = dict(zip(cases, pool.map(lambda c: finished(runs / c, cases[c]), cases)))
+    else:
+        done = {c: json.loads((runs / c / 'summary.json').read_text()) if (runs / c / 'summary.json').exists() else None for c in cases}
     result = {}
     for case, s in done.items():
         if s is None:
-            print(f'{case}: did not finish, see {runs / case}/log.txt')
+            if (runs / case / 'timeseries.csv').exists():
+                result[case] = so_far(runs / case, cases[case]['transient_strain'], target)
+                print(case, 'not finished:', json.dumps(result[case]))
+            else:
+                print(f'{case}: did not start, see {runs / case}/log.txt')
             continue
         result[case] = {'mu_star': s['mu_star']['mean'], 'err': s['mu_star']['err'], 'reached': s['stopped_at_target'],
                         'strain': s['strain_reached'], 'cpu_s': s['cpu_time_s'], 'cpu_shear_s': s['cpu_time_shear_s'],
                         'mu_from_strain': {t0: f['mean'] for t0, f in mu_from_strains(runs / case, (0, 0.5, 1, 2, 4)).items()}}
         print(case, json.dumps(result[case]))
-    if len(result) == 2:
+    if all(result.get(c, {}).get('finished', True) for c in cases) and len(result) == 2:
         result['cpu_ratio_cold_over_warm'] = result['cold']['cpu_s'] / result['warm']['cpu_s']
         print(f"time to mu* +- {target}: cold {result['cold']['cpu_s']:.0f} s, warm {result['warm']['cpu_s']:.0f} s, "
               f"ratio {result['cpu_ratio_cold_over_warm']:.2f}")
@@ -52,5 +75,7 @@ def main(source, runs, out_dir, target):
 
 
 if __name__ == '__main__':
-    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else REPO / 'runs' / 'time_to_answer',
-         sys.argv[3] if len(sys.argv) > 3 else REPO / 'results', float(sys.argv[4]) if len(sys.argv) > 4 else 0.005)
+    start = '--no-run' not in sys.argv
+    args = [a for a in sys.argv[1:] if a != '--no-run']
+    main(args[0], args[1] if len(args) > 1 else REPO / 'runs' / 'time_to_answer',
+         args[2] if len(args) > 2 else REPO / 'results', float(args[3]) if len(args) > 3 else 0.005, start)

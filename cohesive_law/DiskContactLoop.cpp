@@ -29,35 +29,24 @@ namespace {
 
 void DiskContactLoop::load(Contact& c, const shared_ptr<Interaction>& I)
 {
-	c.I        = I;
-	c.id1      = I->getId1();
-	c.id2      = I->getId2();
-	c.cellDist = I->cellDist;
-	c.geom     = nullptr;
-	c.phys     = nullptr;
+	c.I    = I;
+	c.geom = nullptr;
+	c.phys = nullptr;
 	if (!I->isReal()) return;
 	c.geom = dynamic_cast<ScGeom*>(I->geom.get());
 	c.phys = dynamic_cast<CohesiveTensilePhys*>(I->phys.get());
 	if (!c.geom || !c.phys)
-		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(c.id1) + "+#" + std::to_string(c.id2)
+		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(I->getId1()) + "+#" + std::to_string(I->getId2())
 		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
-	const CohesiveTensilePhys& p = *c.phys;
-	c.kn            = p.kn;
-	c.ks            = p.ks;
-	c.zeta          = p.zeta;
-	c.pullOff       = p.pullOff;
-	c.frictionCoeff = p.frictionCoeff;
-	c.prevHdot      = p.prevHdot;
-	c.nx            = c.geom->normal[0];
-	c.ny            = c.geom->normal[1];
-	c.shearX        = p.shearForce[0];
-	c.shearY        = p.shearForce[1];
+	c.nx = c.geom->normal[0];
+	c.ny = c.geom->normal[1];
 }
 
 void DiskContactLoop::makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny)
 {
-	const Body* b1 = Body::byId(c.id1, scene).get();
-	const Body* b2 = Body::byId(c.id2, scene).get();
+	const Body::id_t id1 = c.I->getId1(), id2 = c.I->getId2();
+	const Body*      b1  = Body::byId(id1, scene).get();
+	const Body*      b2  = Body::byId(id2, scene).get();
 	checkDisk(*b1);
 	checkDisk(*b2);
 	auto g     = shared_ptr<ScGeom>(new ScGeom);
@@ -68,8 +57,8 @@ void DiskContactLoop::makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny)
 	c.I->phys  = CohesiveTensilePhys::between(
                 static_cast<const CohesiveTensileMat&>(*b1->material),
                 static_cast<const CohesiveTensileMat&>(*b2->material),
-                massForCollision(c.id1, scene),
-                massForCollision(c.id2, scene));
+                massForCollision(id1, scene),
+                massForCollision(id2, scene));
 	c.I->iterMadeReal = scene->iter;
 	load(c, c.I);
 }
@@ -133,13 +122,22 @@ void DiskContactLoop::action()
 		Contact&                       c = contacts[i];
 		const shared_ptr<Interaction>& I = container[i];
 		if (c.I != I) load(c, I);
-		const Body::id_t id1 = c.id1, id2 = c.id2;
+		if (i + 8 < nContacts) { // what is read below, eight contacts ahead: the ids and periodic image of the
+			const Contact& ahead = contacts[i + 8]; // interaction (a flip of the cell changes it), the physics
+			if (ahead.I) __builtin_prefetch(&ahead.I->cellDist);
+			if (const CohesiveTensilePhys* p = ahead.phys) {
+				__builtin_prefetch(&p->kn);
+				__builtin_prefetch(&p->shearForce);
+				__builtin_prefetch(&p->frictionCoeff);
+			}
+		}
+		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
 			endContact(c);
 			continue;
 		}
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		const Vector3i& cd     = c.cellDist;
+		const Vector3i& cd     = I->cellDist;
 		const bool      across = periodic && (cd[0] || cd[1] || cd[2]); // most contacts are inside the cell
 		Real            bx = s2.x - s1.x, by = s2.y - s1.y;               // branch from 1 to 2
 		Real            dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;         // velocity of 2's image relative to 1
@@ -165,28 +163,27 @@ void DiskContactLoop::action()
 		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
 		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
 		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
-		const Real tx = c.shearX, ty = c.shearY;
-		c.shearX = tx - ty * turn;
-		c.shearY = ty + tx * turn;
-		c.nx     = nx;
-		c.ny     = ny;
+		CohesiveTensilePhys& p  = *c.phys; // its constants and state are read here: Python may have changed them
+		const Real           tx = p.shearForce[0], ty = p.shearForce[1];
+		Real                 Tx = tx - ty * turn, Ty = ty + tx * turn;
+		c.nx                    = nx;
+		c.ny                    = ny;
 		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
 		const Real alpha = (r1 + r2) / (r1 + r2 - h);
 		const Real spin  = r1 * s1.spin + r2 * s2.spin;
 		const Real rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
 		const Real rvn = rvx * nx + rvy * ny;
 		const Real incX = (rvx - rvn * nx) * dt, incY = (rvy - rvn * ny) * dt;
-		// the law (as CohesiveTensilePhys::updateForces, on this compact copy)
+		// the law (as CohesiveTensilePhys::updateForces, in the plane)
 		const Real hdotHalf = -(dvx * nx + dvy * ny);
-		const Real hdot     = extrapolateRate ? law::overlap_rate_now(hdotHalf, c.prevHdot) : hdotHalf;
-		c.prevHdot          = hdotHalf;
-		const Real N        = law::normal_force(c.kn, c.zeta, c.pullOff, h, hdot);
-		c.shearX -= c.ks * incX;
-		c.shearY -= c.ks * incY;
-		const Real scale = law::coulomb_scale(c.shearX * c.shearX + c.shearY * c.shearY, law::coulomb_limit(c.frictionCoeff, c.kn, h));
-		c.shearX *= scale;
-		c.shearY *= scale;
-		const Real fx = -N * nx - c.shearX, fy = -N * ny - c.shearY; // on body 1
+		const Real hdot     = extrapolateRate ? law::overlap_rate_now(hdotHalf, p.prevHdot) : hdotHalf;
+		const Real N        = law::normal_force(p.kn, p.zeta, p.pullOff, h, hdot);
+		Tx -= p.ks * incX;
+		Ty -= p.ks * incY;
+		const Real scale = law::coulomb_scale(Tx * Tx + Ty * Ty, law::coulomb_limit(p.frictionCoeff, p.kn, h));
+		Tx *= scale;
+		Ty *= scale;
+		const Real fx = -N * nx - Tx, fy = -N * ny - Ty; // on body 1
 		const Real nxf = nx * fy - ny * fx;                           // z of n x f
 		loads[id1].fx += fx;
 		loads[id1].fy += fy;
@@ -206,13 +203,12 @@ void DiskContactLoop::action()
 		g.penetrationDepth    = h;
 		g.contactPoint        = Vector3r(s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, 0);
 		g.shearInc            = Vector3r(incX, incY, 0);
-		CohesiveTensilePhys& p = *c.phys;
-		p.prevHdot            = c.prevHdot;
-		p.elasticNormalForce  = law::elastic_normal_force(c.kn, h);
+		p.prevHdot            = hdotHalf;
+		p.elasticNormalForce  = law::elastic_normal_force(p.kn, h);
 		p.totalNormalForce    = N;
 		p.isAttractive        = N < 0;
 		p.normalForce         = Vector3r(N * nx, N * ny, 0);
-		p.shearForce          = Vector3r(c.shearX, c.shearY, 0);
+		p.shearForce          = Vector3r(Tx, Ty, 0);
 	}
 	for (size_t id = 0; id < nBodies; id++) {
 		const Load& l = loads[id];

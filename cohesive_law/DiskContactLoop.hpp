@@ -31,17 +31,15 @@ private:
 		Real fx, fy, torque;
 	};
 	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
-	// Every interaction of the container, in its order, with what the loop reads of it: a compact array read in
-	// sequence instead of three heap objects per interaction (Interaction, ScGeom, physics). The law steps this
-	// copy; the ScGeom and the physics are written every step (everything else reads them), never read back.
+	// Every interaction of the container, in its order, with pointers to its parts and its last normal, read in
+	// sequence, so that the heap objects can be fetched ahead. The interaction (ids; its periodic image, which a
+	// flip of the cell changes) and the physics (which Python may change between steps) are read in place every
+	// step; the ScGeom is written, never read.
 	struct Contact {
 		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction in the cache
 		ScGeom*                 geom; // null: a potential contact
 		CohesiveTensilePhys*    phys;
-		Body::id_t              id1, id2;
-		Vector3i                cellDist;
-		Real                    kn, ks, zeta, pullOff, frictionCoeff; // the physics' constants
-		Real                    prevHdot, nx, ny, shearX, shearY;     // and its state: rate, normal, elastic T
+		Real                    nx, ny;       // the normal at the last step (ScGeom's, which is written, not read)
 	};
 	std::vector<Contact> contacts;
 	void                 load(Contact& c, const shared_ptr<Interaction>& I);

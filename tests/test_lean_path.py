@@ -26,6 +26,19 @@ def test_lean_path_follows_stock_engines_step_by_step(scene, case, convert):
         assert r['dstress'] < 1e-8 * r['stress_yy']
 
 
+def test_lean_path_follows_a_cell_flip_and_a_cohesion_change_from_python(scene):
+    # the lean loop keeps a copy of the contacts: a flip of the cell changes every interaction's periodic image,
+    # and plane_shear.py changes the contacts' pullOff from Python; both must reach the law (measured before the
+    # fix: the flip made the lean run diverge from the stock one, and a cached pullOff stayed 0)
+    r = scene('lean_vs_stock.py', {'case': 'shear_flip', 'pullOff': 5, 'steps': 2400})
+    print(r)
+    assert r['tilt'][0] < 0 and r['tilt'][1] == pytest.approx(r['tilt'][0], rel=1e-12)  # it flipped, in both
+    assert r['contacts'][0] == r['contacts'][1] > 100
+    assert r['dpos'] < 1e-8
+    assert r['dvel'] < 1e-7 * r['vmax']
+    assert r['dstress'] < 1e-8 * r['stress_yy']
+
+
 def test_lean_path_refuses_what_it_does_not_integrate(scene):
     r = scene('lean_refuses.py', {})
     assert "blockedDOFs 'zXY'" in r['free_in_z']

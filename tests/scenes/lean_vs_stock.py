@@ -1,6 +1,9 @@
 # The same dense packing run on the lean 2D path and on YADE's stock engines, from the same state.
 # Cases: 'shear' (Lees-Edwards cell, pressure-controlled height, cohesion), 'incline' (gravity at an
-# angle, a row of fixed base grains, cohesion). With convert: both start on the stock engines, the state
+# angle, a row of fixed base grains, cohesion), 'shear_flip' (the shear cell tilted so that it flips
+# (Cell.flipFlippable) near the end, which changes the interactions' periodic images; and midway the
+# cohesion of the existing contacts doubled from Python, as plane_shear.py switches it on). With convert:
+# both start on the stock engines, the state
 # is saved and reloaded, and one goes on with contact_engines.lean_engines (as a warm start from a
 # state saved before the lean path). Prints RESULT with the largest differences after `steps`.
 import json
@@ -28,8 +31,10 @@ def build(lean):
     O.periodic = True
     mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=p.get('pullOff', 0.0)))
     extra, gravity = [], (0, 0, 0)
-    if case == 'shear':
-        O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
+    if case.startswith('shear'):
+        # shear_flip: tilted by 7 lattice spacings (the lattice fits across the boundary), it flips at 7.5
+        O.cell.hSize = Matrix3(side * spacing, 7 * spacing if case == 'shear_flip' else 0, 0, 0, side * spacing, 0, 0, 0, 3)
+        O.cell.flipFlippable = case == 'shear_flip'
         O.cell.homoDeform = 1
         extra = [PlaneShearController(pressure=1.0, gp=100.0, shearRate=0.05, label='ctrl')]
         y0 = 0.5 * spacing
@@ -47,7 +52,7 @@ def build(lean):
     convert = p.get('convert', False)
     O.engines = cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert)
     O.dt = collision_time(KN, 0.1, 0.32) / 50
-    if case == 'shear':
+    if case.startswith('shear'):
         O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
     if convert:
         O.run(200, True)
@@ -55,10 +60,18 @@ def build(lean):
         O.loadTmp('before')
         if lean:
             O.engines = lean_engines(O.engines)
-    O.run(steps, True)
-    stress = O.engines[3].stress if case == 'shear' else Matrix3.Zero
+    if case == 'shear_flip':
+        O.run(steps // 2, True)
+        for i in O.interactions:
+            if i.isReal:
+                i.phys.pullOff *= 2
+        O.materials[0].pullOff *= 2
+        O.run(steps - steps // 2, True)
+    else:
+        O.run(steps, True)
+    stress = O.engines[3].stress if case.startswith('shear') else Matrix3.Zero
     return ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
-            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1])
+            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0])
 
 
 stock, lean = build(False), build(True)
@@ -68,4 +81,4 @@ dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))
 vmax = max(a[1].norm() for a in stock[0])
 print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax': vmax,
                               'dstress': (stock[1] - lean[1]).maxAbsCoeff(), 'stress_yy': stock[1][1, 1],
-                              'contacts': [stock[2], lean[2]], 'height': [stock[3], lean[3]]}))
+                              'contacts': [stock[2], lean[2]], 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]]}))
