@@ -7,7 +7,6 @@ the strain it would need at that rate, err ~ 1/sqrt(averaging strain)).
 
     /usr/bin/python3 bench/time_to_answer.py [--no-run] SOURCE [RUNS_DIR [OUT_DIR [TARGET]]]    (make time-to-answer)
 """
-import csv
 import json
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -16,8 +15,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
-from analysis.accuracy_cost import mu_from_strains  # noqa: E402
-from analysis.steady import friction_from_stress, steady_window  # noqa: E402
+from analysis.accuracy_cost import mu_from_strains, series  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
 COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
 WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact: 'mu_from_strain')
@@ -33,10 +31,8 @@ def finished(out, params):
 def so_far(out, transient, target):
     """An unfinished run as far as it got: strain, wall time (from its log), mu* and its error over the
     window after `transient`, and the strain that would bring the error to `target` at the same rate."""
-    rows = list(csv.DictReader(open(out / 'timeseries.csv')))
-    cols = {k: [float(r[k]) for r in rows] for k in ('strain', 'time', 'int_sxy', 'int_syy')}
-    f = friction_from_stress(cols['time'], cols['int_sxy'], cols['int_syy'], steady_window(cols['strain'], transient))
-    strain = cols['strain'][-1]
+    f = mu_from_strains(out, (transient,))[transient]
+    strain = float(series(out)['strain'][-1])
     wall = [float(l.split('(')[1].split()[0]) for l in open(out / 'log.txt') if l.startswith('strain ')]
     return {'finished': False, 'strain': strain, 'wall_s': wall[-1] if wall else None, 'mu_star': f['mean'], 'err': f['err'],
             'strain_needed': transient + (strain - transient) * (f['err'] / target) ** 2}
