@@ -45,20 +45,6 @@ shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::between(const CohesiveTensi
 	return phys;
 }
 
-Vector3r CohesiveTensilePhys::updateForces(Real h, const Vector3r& n, Real hdotHalf, const Vector3r& shearInc, bool extrapolateRate)
-{
-	const Real hdot = extrapolateRate ? cohesive_tensile::overlap_rate_now(hdotHalf, prevHdot) : hdotHalf;
-	prevHdot        = hdotHalf;
-	const Real N       = cohesive_tensile::normal_force(kn, zeta, pullOff, h, hdot);
-	elasticNormalForce = cohesive_tensile::elastic_normal_force(kn, h);
-	totalNormalForce   = N;
-	isAttractive       = N < 0;
-	normalForce        = N * n;
-	shearForce -= ks * shearInc;
-	shearForce *= cohesive_tensile::coulomb_scale(shearForce.squaredNorm(), cohesive_tensile::coulomb_limit(frictionCoeff, kn, h));
-	return -normalForce - shearForce;
-}
-
 void Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys::go(
         const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I)
 {
@@ -86,7 +72,11 @@ bool Law2_ScGeom_CohesiveTensilePhys_Basic::go(shared_ptr<IGeom>& ig, shared_ptr
 	Vector3r relVel = s2->vel - s1->vel;
 	if (scene->isPeriodic) relVel += scene->cell->intrShiftVel(I->cellDist);
 	geom->rotate(phys->shearForce); // keep T in the contact plane as it turns
-	const Vector3r f1 = phys->updateForces(h, n, -relVel.dot(n), geom->shearIncrement(), extrapolateRate); // on body 1
+	const Vector3r inc = geom->shearIncrement();
+	const double   nd[3] = { n[0], n[1], n[2] }, incd[3] = { inc[0], inc[1], inc[2] };
+	double         T[3]  = { phys->shearForce[0], phys->shearForce[1], phys->shearForce[2] };
+	const double   N     = phys->step<3>(h, nd, -relVel.dot(n), incd, T, extrapolateRate);
+	const Vector3r f1    = -N * n - phys->shearForce; // on body 1
 	scene->forces.addForce(id1, f1);
 	scene->forces.addForce(id2, -f1);
 	scene->forces.addTorque(id1, (geom->radius1 - 0.5 * h) * n.cross(f1));

@@ -2,6 +2,8 @@
 // Ip2 and Law2 functors. The physics is in cohesive_tensile_kernel.h; these classes only translate.
 #pragma once
 
+#include "cohesive_tensile_kernel.h"
+
 #include <core/Dispatching.hpp>
 #include <core/Material.hpp>
 #include <lib/high-precision/Constants.hpp>
@@ -42,10 +44,27 @@ public:
 	Real getKt() const { return ks; }
 	// The physics of a pair of these materials, masses m1 and m2 (INFINITY for a fixed body).
 	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
-	// One step of the law (shared by Law2_ScGeom_CohesiveTensilePhys_Basic and DiskContactLoop): overlap h > 0,
-	// normal n from 1 to 2, overlap rate half a step old, shear displacement increment; shearForce already
-	// rotated with the contact. Updates the forces and returns the force on body 1.
-	Vector3r updateForces(Real h, const Vector3r& n, Real hdotHalf, const Vector3r& shearInc, bool extrapolateRate);
+	// One step of the law (cohesive_tensile::contact_step), for Law2_ScGeom_CohesiveTensilePhys_Basic in space (D = 3)
+	// and DiskContactLoop in the plane (D = 2): overlap h > 0, normal n from 1 to 2, overlap rate half a step old,
+	// shear displacement increment inc, and T, the elastic tangential force rotated with the contact, which becomes
+	// this step's. Stores the step's forces in this object and returns N; the force on body 1 is -N n - T.
+	// Inline: the lean loop calls it for every contact.
+	template <int D>
+	double step(double h, const double (&n)[D], double hdotHalf, const double (&inc)[D], double (&T)[D], bool extrapolateRate)
+	{
+		static_assert(D == 2 || D == 3, "in the plane or in space");
+		double       prev = prevHdot;
+		const double N    = cohesive_tensile::contact_step<D>(kn, ks, zeta, pullOff, frictionCoeff, h, hdotHalf, prev, extrapolateRate, T, inc);
+		prevHdot           = prev;
+		elasticNormalForce = cohesive_tensile::elastic_normal_force(kn, h);
+		totalNormalForce   = N;
+		isAttractive       = N < 0;
+		for (int k = 0; k < 3; k++) {
+			normalForce[k] = k < D ? N * n[k] : 0;
+			shearForce[k]  = k < D ? T[k] : 0;
+		}
+		return N;
+	}
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(CohesiveTensilePhys, NormShearPhys,
 		"Physics of one contact of :yref:`CohesiveTensileMat` grains. ``kn`` and ``ks`` (= ``kt``) are the stiffnesses; "

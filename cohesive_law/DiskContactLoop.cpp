@@ -1,6 +1,5 @@
 #include "DiskContactLoop.hpp"
 #include "CohesiveTensile.hpp"
-#include "cohesive_tensile_kernel.h"
 #include "prefetch_bodies.h"
 
 #include <core/Scene.hpp>
@@ -72,7 +71,6 @@ void DiskContactLoop::endContact(Contact& c)
 
 void DiskContactLoop::action()
 {
-	namespace law           = cohesive_tensile;
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
 	const Real     dt       = scene->dt;
@@ -165,26 +163,19 @@ void DiskContactLoop::action()
 		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
 		CohesiveTensilePhys& p  = *c.phys; // its constants and state are read here: Python may have changed them
 		const Real           tx = p.shearForce[0], ty = p.shearForce[1];
-		Real                 Tx = tx - ty * turn, Ty = ty + tx * turn;
-		c.nx                    = nx;
-		c.ny                    = ny;
+		double               T[2] = { tx - ty * turn, ty + tx * turn };
+		c.nx                      = nx;
+		c.ny                      = ny;
 		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
-		const Real alpha = (r1 + r2) / (r1 + r2 - h);
-		const Real spin  = r1 * s1.spin + r2 * s2.spin;
-		const Real rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
-		const Real rvn = rvx * nx + rvy * ny;
-		const Real incX = (rvx - rvn * nx) * dt, incY = (rvy - rvn * ny) * dt;
-		// the law (as CohesiveTensilePhys::updateForces, in the plane)
-		const Real hdotHalf = -(dvx * nx + dvy * ny);
-		const Real hdot     = extrapolateRate ? law::overlap_rate_now(hdotHalf, p.prevHdot) : hdotHalf;
-		const Real N        = law::normal_force(p.kn, p.zeta, p.pullOff, h, hdot);
-		Tx -= p.ks * incX;
-		Ty -= p.ks * incY;
-		const Real scale = law::coulomb_scale(Tx * Tx + Ty * Ty, law::coulomb_limit(p.frictionCoeff, p.kn, h));
-		Tx *= scale;
-		Ty *= scale;
-		const Real fx = -N * nx - Tx, fy = -N * ny - Ty; // on body 1
-		const Real nxf = nx * fy - ny * fx;                           // z of n x f
+		const Real   alpha = (r1 + r2) / (r1 + r2 - h);
+		const Real   spin  = r1 * s1.spin + r2 * s2.spin;
+		const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
+		const Real   rvn = rvx * nx + rvy * ny;
+		const double n2[2] = { nx, ny }, inc[2] = { (rvx - rvn * nx) * dt, (rvy - rvn * ny) * dt };
+		// the law, as in Law2_ScGeom_CohesiveTensilePhys_Basic (the same function, in the plane)
+		const Real N   = p.step<2>(h, n2, -(dvx * nx + dvy * ny), inc, T, extrapolateRate);
+		const Real fx  = -N * nx - T[0], fy = -N * ny - T[1]; // on body 1
+		const Real nxf = nx * fy - ny * fx;                   // z of n x f
 		loads[id1].fx += fx;
 		loads[id1].fy += fy;
 		loads[id1].torque += (r1 - 0.5 * h) * nxf;
@@ -202,13 +193,7 @@ void DiskContactLoop::action()
 		g.normal              = Vector3r(nx, ny, 0);
 		g.penetrationDepth    = h;
 		g.contactPoint        = Vector3r(s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, 0);
-		g.shearInc            = Vector3r(incX, incY, 0);
-		p.prevHdot            = hdotHalf;
-		p.elasticNormalForce  = law::elastic_normal_force(p.kn, h);
-		p.totalNormalForce    = N;
-		p.isAttractive        = N < 0;
-		p.normalForce         = Vector3r(N * nx, N * ny, 0);
-		p.shearForce          = Vector3r(Tx, Ty, 0);
+		g.shearInc            = Vector3r(inc[0], inc[1], 0);
 	}
 	for (size_t id = 0; id < nBodies; id++) {
 		const Load& l = loads[id];

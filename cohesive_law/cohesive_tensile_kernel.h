@@ -89,4 +89,27 @@ inline double coulomb_scale(double t2, double limit)
 	return limit / std::sqrt(t2);
 }
 
+// One step of the law for a contact at overlap h: the normal force N, returned, from the overlap rate half a
+// step old (hdot_half; prev_hdot_half is the previous step's, updated here for the next), and the elastic
+// tangential force T, given as rotated with the contact, changed by -kt times the shear displacement increment
+// inc and brought back onto the Coulomb bound. D components: 2 in the plane, 3 in space. Every caller
+// (the 3D Law2 and the lean 2D loop) goes through this function, so the law exists once.
+template <int D>
+inline double contact_step(
+        double kn, double kt, double zeta, double pullOff, double mu, double h, double hdot_half, double& prev_hdot_half,
+        bool extrapolate, double (&T)[D], const double (&inc)[D])
+{
+	const double hdot = extrapolate ? overlap_rate_now(hdot_half, prev_hdot_half) : hdot_half;
+	prev_hdot_half    = hdot_half;
+	double t2         = 0;
+	for (int k = 0; k < D; k++) {
+		T[k] -= kt * inc[k];
+		t2 += T[k] * T[k];
+	}
+	const double scale = coulomb_scale(t2, coulomb_limit(mu, kn, h));
+	for (int k = 0; k < D; k++)
+		T[k] *= scale;
+	return normal_force(kn, zeta, pullOff, h, hdot);
+}
+
 } // namespace cohesive_tensile

@@ -135,3 +135,52 @@ TEST(Kernel, ReducedMassTreatsFixedBodyAsInfinite)
 	EXPECT_DOUBLE_EQ(ct::reduced_mass(INFINITY, 3), 3.0);
 	EXPECT_TRUE(std::isnan(ct::reduced_mass(0, 0)));
 }
+
+TEST(Kernel, ContactStepSticksBelowAndSlidesOnTheCoulombBound)
+{
+	const double kn = 1e4, kt = 5e3, mu = 0.4, h = 1e-3, limit = mu * kn * h; // |T| <= 4
+	double prev = NAN;
+	// stick: T = T0 - kt inc, inside the bound
+	double T[2] = { 1.0, -0.5 };
+	const double small[2] = { 1e-5, 2e-5 };
+	ct::contact_step<2>(kn, kt, 0, 0, mu, h, 0, prev, false, T, small);
+	EXPECT_NEAR(T[0], 1.0 - kt * 1e-5, 1e-14);
+	EXPECT_NEAR(T[1], -0.5 - kt * 2e-5, 1e-14);
+	// slide: a trial force of norm 10 along (3, 4)/5 comes back to norm 4 along the same direction
+	double S[3] = { 0, 0, 0 };
+	const double big[3] = { -6.0 / kt, -8.0 / kt, 0 };
+	ct::contact_step<3>(kn, kt, 0, 0, mu, h, 0, prev, false, S, big);
+	EXPECT_NEAR(std::hypot(S[0], S[1]), limit, 1e-12);
+	EXPECT_NEAR(S[0] / S[1], 0.75, 1e-12);
+	EXPECT_EQ(S[2], 0.0);
+}
+
+TEST(Kernel, ContactStepNormalForceTakesTheRateAndRemembersIt)
+{
+	const double kn = 1e4, zeta = 30, Nc = 2, h = 5e-4;
+	const double zero[2] = { 0, 0 };
+	double T[2] = { 0, 0 }, prev = NAN;
+	// first step of a contact: no history, the half-step rate itself
+	double N = ct::contact_step<2>(kn, 0, zeta, Nc, 0.4, h, 0.2, prev, true, T, zero);
+	EXPECT_NEAR(N, kn * h + zeta * 0.2 - std::sqrt(4 * kn * Nc * h), 1e-12);
+	EXPECT_EQ(prev, 0.2);
+	// next step, extrapolated to the current time: 1.5 * 0.1 - 0.5 * 0.2 = 0.05
+	N = ct::contact_step<2>(kn, 0, zeta, Nc, 0.4, h, 0.1, prev, true, T, zero);
+	EXPECT_NEAR(N, kn * h + zeta * 0.05 - std::sqrt(4 * kn * Nc * h), 1e-12);
+	EXPECT_EQ(prev, 0.1);
+	// without extrapolation, the half-step rate
+	N = ct::contact_step<2>(kn, 0, zeta, Nc, 0.4, h, -0.3, prev, false, T, zero);
+	EXPECT_NEAR(N, kn * h - zeta * 0.3 - std::sqrt(4 * kn * Nc * h), 1e-12);
+}
+
+TEST(Kernel, ContactStepInThePlaneEqualsItInSpaceWithZeroZ)
+{
+	double T2[2] = { 0.3, 1.1 }, T3[3] = { 0.3, 1.1, 0 }, p2 = 0.01, p3 = 0.01;
+	const double inc2[2] = { 2e-4, -3e-4 }, inc3[3] = { 2e-4, -3e-4, 0 };
+	const double N2 = ct::contact_step<2>(1e4, 5e3, 20, 1, 0.4, 3e-4, -0.02, p2, true, T2, inc2);
+	const double N3 = ct::contact_step<3>(1e4, 5e3, 20, 1, 0.4, 3e-4, -0.02, p3, true, T3, inc3);
+	EXPECT_EQ(N2, N3);
+	EXPECT_EQ(T2[0], T3[0]);
+	EXPECT_EQ(T2[1], T3[1]);
+	EXPECT_EQ(T3[2], 0.0);
+}
