@@ -195,11 +195,25 @@ void DiskContactLoop::action()
 		g.contactPoint        = Vector3r(s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, 0);
 		g.shearInc            = Vector3r(inc[0], inc[1], 0);
 	}
+	// to scene->forces, once per body. With OpenMP, ForceContainer::addForce looks up the thread and checks the size
+	// of its array on every call (~6 % of a step at n = 4000); after sync() (a no-op unless another engine has added
+	// forces this step) the loads go straight into the summed arrays, which is what sync() would do with them.
+	ForceContainer& forces = scene->forces;
+#ifdef YADE_OPENMP
+	if (nBodies) forces.addMaxId(Body::id_t(nBodies - 1)); // so that sync() sizes the summed arrays for every body
+	forces.sync();
 	for (size_t id = 0; id < nBodies; id++) {
 		const Load& l = loads[id];
-		if (l.fx != 0 || l.fy != 0) scene->forces.addForce(id, Vector3r(l.fx, l.fy, 0));
-		if (l.torque != 0) scene->forces.addTorque(id, Vector3r(0, 0, l.torque));
+		if (l.fx != 0 || l.fy != 0) forces.addForceUnsynced(id, Vector3r(l.fx, l.fy, 0));
+		if (l.torque != 0) forces.addTorqueUnsynced(id, Vector3r(0, 0, l.torque));
 	}
+#else
+	for (size_t id = 0; id < nBodies; id++) {
+		const Load& l = loads[id];
+		if (l.fx != 0 || l.fy != 0) forces.addForce(id, Vector3r(l.fx, l.fy, 0));
+		if (l.torque != 0) forces.addTorque(id, Vector3r(0, 0, l.torque));
+	}
+#endif
 	if (sumStress) {
 		contactStressSum << sxx, sxy, 0, syx, syy, 0, 0, 0, 0;
 		kineticStressSum = Matrix3r::Zero();

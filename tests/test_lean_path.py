@@ -39,6 +39,17 @@ def test_lean_path_follows_a_cell_flip_and_a_cohesion_change_from_python(scene):
     assert r['dstress'] < 1e-8 * r['stress_yy']
 
 
+def test_lean_path_adds_its_contact_forces_to_other_engines_and_permanent_forces(scene):
+    # the lean loop puts its forces straight into YADE's summed force arrays: an engine's forces (ForceEngine, before
+    # it in the step) and permanent forces and torques (O.forces.setPermF/setPermT) must still count, as on the stock path
+    r = scene('lean_vs_stock.py', {'case': 'incline', 'pullOff': 10, 'steps': STEPS, 'forces': True})
+    print(r)
+    assert r['contacts'][0] == r['contacts'][1] > 100
+    assert r['dpos'] < 1e-8
+    assert r['dvel'] < 1e-7 * r['vmax']
+    assert r['dspin'] < 1e-6
+
+
 def test_lean_path_refuses_what_it_does_not_integrate(scene):
     r = scene('lean_refuses.py', {})
     assert "blockedDOFs 'zXY'" in r['free_in_z']

@@ -2,7 +2,8 @@
 # Cases: 'shear' (Lees-Edwards cell, pressure-controlled height, cohesion), 'incline' (gravity at an
 # angle, a row of fixed base grains, cohesion), 'shear_flip' (the shear cell tilted so that it flips
 # (Cell.flipFlippable) near the end, which changes the interactions' periodic images; and midway the
-# cohesion of the existing contacts doubled from Python, as plane_shear.py switches it on). With convert:
+# cohesion of the existing contacts doubled from Python, as plane_shear.py switches it on). With forces: a
+# ForceEngine before the contact loop and permanent forces and torques as well. With convert:
 # both start on the stock engines, the state
 # is saved and reloaded, and one goes on with contact_engines.lean_engines (as a warm start from a
 # state saved before the lean path). Prints RESULT with the largest differences after `steps`.
@@ -13,7 +14,7 @@ import sys
 
 from yade import O
 from yade.minieigenHP import Matrix3, Vector3
-from yade.wrapper import CohesiveTensileMat, PlaneShearController
+from yade.wrapper import CohesiveTensileMat, ForceEngine, PlaneShearController
 
 from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
@@ -54,6 +55,10 @@ def build(lean):
     O.dt = collision_time(KN, 0.1, 0.32) / 50
     if case.startswith('shear'):
         O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
+    if p.get('forces'):  # other sources of force, which the contact forces must add to: an engine before the contact loop,
+        O.engines = O.engines[:1] + [ForceEngine(ids=list(range(n // 2, n // 2 + 20)), force=(0.3, -0.2, 0))] + O.engines[1:]
+        O.forces.setPermF(n // 3, Vector3(0.2, 0.1, 0))  # permanent forces
+        O.forces.setPermT(n // 3 + 1, Vector3(0, 0, 0.05))
     if convert:
         O.run(200, True)
         O.saveTmp('before')
