@@ -4,7 +4,8 @@ Runs bench/shear_throughput.py (YADE with our plugin: the lean 2D path, then YAD
 bench/lammps_shear.py (LAMMPS wheel) in turn, lean stock LAMMPS lean stock LAMMPS ..., so that machine
 noise hits all alike; each starts from the same steady cell (bench/prepare_cell.py) and is timed in CPU
 seconds of its process. Prints every run, the medians and the ratios per n, and writes them to a CSV.
-Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--csv results/vs_lammps.csv]
+Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps]
+       [--csv results/vs_lammps.csv]
 """
 import argparse
 import csv
@@ -43,21 +44,28 @@ def main():
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=5000)
     ap.add_argument('--csv', default=None)
+    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all three)')
     a = ap.parse_args()
     rows = []
     for n in a.n:
         for rep in range(a.repeats):
-            for engine in ENGINES:
+            for engine in a.engines:
                 r = run(engine, n, a.steps)
                 rows.append({**r, 'n': n, 'repeat': rep})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
-    print('\nmedian disk-steps per CPU second')
-    print('n      ours (lean)   YADE stock engines   LAMMPS   lean / LAMMPS   lean / stock')
+    engines = a.engines
+    print('\nmedian disk-steps per CPU second; lean / LAMMPS also per repeat (runs next to each other) and best / best')
+    print('n      ' + ' '.join(f'{e:>12}' for e in engines) + '   lean / LAMMPS   per repeat          best / best')
     for n in a.n:
-        med = {e: statistics.median(float(r['disk_steps_per_s']) for r in rows if r['n'] == n and r['engine'] == e)
-               for e in ENGINES}
-        print(f"{n:<6} {med['yade']:>11.3g} {med['yade-stock']:>20.3g} {med['lammps']:>8.3g} "
-              f"{med['yade'] / med['lammps']:>15.2f} {med['yade'] / med['yade-stock']:>14.2f}")
+        runs = {e: [float(r['disk_steps_per_s']) for r in rows if r['n'] == n and r['engine'] == e] for e in engines}
+        line = f'{n:<6} ' + ' '.join(f'{statistics.median(runs[e]):>12.3g}' for e in engines)
+        if {'yade', 'lammps'} <= set(engines):
+            paired = ', '.join(f'{y / l:.2f}' for y, l in zip(runs['yade'], runs['lammps']))
+            line += (f"   {statistics.median(runs['yade']) / statistics.median(runs['lammps']):>13.2f}   {paired:<18}"
+                     f"  {max(runs['yade']) / max(runs['lammps']):.2f}")
+        if {'yade', 'yade-stock'} <= set(engines):
+            line += f"   lean / stock {statistics.median(runs['yade']) / statistics.median(runs['yade-stock']):.2f}"
+        print(line)
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(a.csv).with_suffix('.tmp')
