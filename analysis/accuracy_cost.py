@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.steady import friction_from_stress, steady_window
+from yade_scripts.run_io import atomic_write_csv, atomic_write_text
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from accuracy_cost import BASE, POINTS, SWEEPS, reference, run_dir, values  # noqa: E402  (the sweep's own definition)
@@ -318,12 +319,7 @@ def main(runs, out):
     transients = [r for p in POINTS for r in transient_rows(runs, p)]
     cols = ['point', 'setting', 'value', 'mu', 'err', 'err_block', 'dev', 'z', 'total_err', 'nu', 'nu_err', 'cpu_s', 'cpu_shear_s',
             'disk_steps_per_s', 'steps', 'n', 'max_overlap', 'strain']
-    tmp = out / 'accuracy_cost.csv.tmp'
-    with open(tmp, 'w', newline='') as f:
-        w = csv.DictWriter(f, cols, extrasaction='ignore')
-        w.writeheader()
-        w.writerows(rows)
-    tmp.replace(out / 'accuracy_cost.csv')
+    atomic_write_csv(out / 'accuracy_cost.csv', cols, [[r.get(c, '') for c in cols] for r in rows])
     conv = {p: converged(rows, p) for p in POINTS}
     head = ['| point | μ*_conv | ± | replica factor (replicas) |', '|---|---|---|---|']
     head += [f'| {p} | {c[0]:.4f} | {c[1]:.4f} | {replica_factor(rows, p)[0]:.2f} ({replica_factor(rows, p)[1]}) |'
@@ -338,9 +334,7 @@ def main(runs, out):
     if failed:
         head += ['', '| point | setting | value | stopped by |', '|---|---|---|---|']
         head += [f'| {p} | {s} | {v:g} | {m} |' for p, s, v, m in failed]
-    tmp = out / 'accuracy_cost_tables.md.tmp'
-    tmp.write_text('\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
-    tmp.replace(out / 'accuracy_cost_tables.md')
+    atomic_write_text(out / 'accuracy_cost_tables.md', '\n'.join(head) + '\n\n' + table(rows, strain_rows, transients))
     figures(rows, strain_rows, out)
     print((out / 'accuracy_cost_tables.md').read_text())
 

@@ -9,7 +9,6 @@ imposed pressure, |<sigma_yy>/P - 1| <= max(PRESSURE_TOLERANCE, 3 err), i.e. the
 drifting on average. Runs that fail it are listed, drawn open in the figures and left out of the fits.
 """
 import argparse
-import csv
 import json
 import sys
 from pathlib import Path
@@ -19,6 +18,7 @@ from scipy import stats
 from scipy.optimize import curve_fit
 
 from analysis.steady import friction_from_stress, steady_window
+from yade_scripts.run_io import atomic_write_csv, atomic_write_text
 
 PRESSURE_TOLERANCE = 0.03
 
@@ -127,19 +127,11 @@ def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf):
                'not_steady': [r['dir'] for r in runs if not is_steady(r)],
                'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) after transient_strain',
                'warnings': provenance_check(runs), 'runs': len(runs), 'I_max': I_max if np.isfinite(I_max) else None}
-        tmp = Path(str(json_path) + '.tmp')
-        tmp.write_text(json.dumps(doc, indent=2) + '\n')
-        tmp.replace(json_path)
+        atomic_write_text(json_path, json.dumps(doc, indent=2) + '\n')
     if csv_path:
-        tmp = Path(str(csv_path) + '.tmp')
         cols = ['mu_s', 'mu_s_err', 'b', 'b_err', 'mu_chi2_per_dof', 'mu_p_value', 'nu_max', 'nu_max_err', 'a', 'a_err',
                 'nu_chi2_per_dof', 'points', 'I_min', 'I_max']
-        with open(tmp, 'w', newline='') as f:
-            w = csv.writer(f)
-            w.writerow(['eta'] + cols)
-            for eta, r in table.items():
-                w.writerow([eta] + [r[c] for c in cols])
-        tmp.replace(csv_path)
+        atomic_write_csv(csv_path, ['eta'] + cols, [[eta] + [r[c] for c in cols] for eta, r in table.items()])
 
 
 def main(argv=None):

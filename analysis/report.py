@@ -4,7 +4,6 @@ the incline results, the figures and the compute time.
     python3 -m analysis.report --results RESULTS --shear SHEAR_DIR [--incline INCLINE_DIR] --out report.md
 """
 import argparse
-import json
 import os
 from pathlib import Path
 
@@ -13,6 +12,7 @@ import numpy as np
 from analysis.figures import load_incline
 from analysis.incline_profiles import stopped_at
 from analysis.law import is_steady, law_table, load_runs, provenance_check
+from yade_scripts.run_io import atomic_write_text
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
@@ -111,9 +111,7 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
         if (fig_dir / f'{name}.png').exists():
             rel = os.path.relpath(fig_dir / f'{name}.png', Path(out).parent)
             lines += [f'![{caption}]({rel})', '', f'*{caption}* ([PDF]({rel[:-4]}.pdf))', '']
-    tmp = Path(str(out) + '.tmp')
-    tmp.write_text('\n'.join(lines) + '\n')
-    tmp.replace(out)
+    atomic_write_text(out, '\n'.join(lines) + '\n')
     return out
 
 

@@ -7,9 +7,10 @@ the throughput is that of a steady dense flow, not of a relaxing lattice.
 """
 import json
 import math
-import os
 import random
 from pathlib import Path
+
+from yade_scripts.run_io import atomic_write_text
 
 SPACING = 1.0  # solid fraction 0.80 on the lattice, near the steady value at I = 0.05
 KN = 1e4        # kn / P with P = 1
@@ -42,9 +43,7 @@ def cell_file(n):
 def save_cell(n, cell):
     """cell: {'L', 'H', 'xy' (tilt), 'disks': [[x, y, r, vx, vy, wz], ...]}; written atomically."""
     CELLS.mkdir(parents=True, exist_ok=True)
-    tmp = cell_file(n).with_suffix('.tmp')
-    tmp.write_text(json.dumps(cell))
-    os.replace(tmp, cell_file(n))
+    atomic_write_text(cell_file(n), json.dumps(cell))
 
 
 def load_cell(n):

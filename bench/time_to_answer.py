@@ -18,6 +18,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
 from analysis.accuracy_cost import mu_from_strains, series  # noqa: E402
+from yade_scripts.run_io import atomic_write_text  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
 COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
 WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact: 'mu_from_strain')
@@ -89,9 +90,7 @@ def main(source, runs, out_dir, target, start_runs=True):
             result['cpu_ratio_cold_over_warm'] = result['cold']['cpu_s'] / result['warm']['cpu_s']
             print(f"  in CPU time: cold {result['cold']['cpu_s']:.0f} s, warm {result['warm']['cpu_s']:.0f} s, "
                   f"ratio {result['cpu_ratio_cold_over_warm']:.2f}")
-    tmp = out_dir / f'time_to_answer_{target:g}.json.tmp'
-    tmp.write_text(json.dumps({'point': point, 'source': str(source), **result}, indent=1))
-    tmp.replace(out_dir / f'time_to_answer_{target:g}.json')
+    atomic_write_text(out_dir / f'time_to_answer_{target:g}.json', json.dumps({'point': point, 'source': str(source), **result}, indent=1))
 
 
 if __name__ == '__main__':

@@ -8,13 +8,15 @@ Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [
        [--csv results/vs_lammps.csv]
 """
 import argparse
-import csv
 import os
 import statistics
 import subprocess
+import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+from yade_scripts.run_io import atomic_write_csv  # noqa: E402
 VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flows' / 'bench-venv'))
 
 
@@ -68,12 +70,8 @@ def main():
         print(line)
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(a.csv).with_suffix('.tmp')
-        with open(tmp, 'w', newline='') as f:
-            w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}))
-            w.writeheader()
-            w.writerows(rows)
-        tmp.replace(a.csv)
+        cols = sorted({k for r in rows for k in r})
+        atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
 
 
 if __name__ == '__main__':
