@@ -121,12 +121,19 @@ void DiskContactLoop::action()
 		const shared_ptr<Interaction>& I = container[i];
 		if (c.I != I) load(c, I);
 		if (i + 8 < nContacts) { // what is read below, eight contacts ahead: the ids and periodic image of the
-			const Contact& ahead = contacts[i + 8]; // interaction (a flip of the cell changes it), the physics
-			if (ahead.I) __builtin_prefetch(&ahead.I->cellDist);
+			const Contact& ahead = contacts[i + 8]; // interaction (a flip of the cell changes it), the physics,
+			if (ahead.I) {                         // and the geometry, which is written
+				__builtin_prefetch(&ahead.I->getId1());
+				__builtin_prefetch(&ahead.I->cellDist);
+			}
 			if (const CohesiveTensilePhys* p = ahead.phys) {
 				__builtin_prefetch(&p->kn);
 				__builtin_prefetch(&p->shearForce);
 				__builtin_prefetch(&p->frictionCoeff);
+			}
+			if (const ScGeom* g = ahead.geom) {
+				__builtin_prefetch(&g->normal, 1);
+				__builtin_prefetch(&g->shearInc, 1);
 			}
 		}
 		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
