@@ -3,15 +3,17 @@
 Runs bench/shear_throughput.py (YADE with our plugin: the lean 2D path, then YADE's stock engines) and
 bench/lammps_shear.py (LAMMPS wheel) in turn, lean stock LAMMPS lean stock LAMMPS ..., so that machine
 noise hits all alike; each starts from the same steady cell (bench/prepare_cell.py) and is timed in CPU
-seconds of its process. Prints every run, the medians and the ratios per n, and writes them to a CSV.
+seconds of its process. With --together, the engines of a repeat run at the same time, one core each.
+Prints every run, the medians and the ratios per n, and writes them to a CSV.
 Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps]
-       [--csv results/vs_lammps.csv]
+       [--together] [--csv results/vs_lammps.csv]
 """
 import argparse
 import os
 import statistics
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -47,13 +49,22 @@ def main():
     ap.add_argument('--steps', type=int, default=5000)
     ap.add_argument('--csv', default=None)
     ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all three)')
+    ap.add_argument('--together', action='store_true',
+                    help="run a repeat's engines at the same time, one core each (as many cores as engines): "
+                         'the load of a shared machine then hits both alike, far less noise in the ratio than in turn')
     a = ap.parse_args()
+    if a.together and len(a.engines) > (os.cpu_count() or 1):
+        raise SystemExit(f'--together runs {len(a.engines)} engines at once: this machine has {os.cpu_count()} cores')
     rows = []
     for n in a.n:
         for rep in range(a.repeats):
-            for engine in a.engines:
-                r = run(engine, n, a.steps)
-                rows.append({**r, 'n': n, 'repeat': rep})
+            if a.together:
+                with ThreadPoolExecutor(len(a.engines)) as pool:
+                    results = list(pool.map(lambda e: run(e, n, a.steps), a.engines))
+            else:
+                results = [run(e, n, a.steps) for e in a.engines]
+            for r in results:
+                rows.append({**r, 'n': n, 'repeat': rep, 'together': a.together})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
     engines = a.engines
     print('\nmedian disk-steps per CPU second; lean / LAMMPS also per repeat (runs next to each other) and best / best')
