@@ -15,7 +15,7 @@ help:
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), lean path and stock engines (1 and 2 threads), n = 1000 and 4000"
-	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS, interleaved, one core each (make bench-deps first)"
+	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS, in turn and at the same time, one core each (make bench-deps first)"
 	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
 	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
 	@echo "make ramps        incline ramps lowering the slope from RAMP=\"Bo:theta ...\" until the flow stops (RAMP_RATE)"
@@ -27,7 +27,7 @@ help:
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
-	@echo "make time-to-answer CPU time to mu* +- TARGET (0.005) at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer_*.json)"
+	@echo "make time-to-answer time steps to mu* +- TARGET (0.005) at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer_*.json)"
 	@echo "make accuracy-cost one setting at a time (dt, kappa, n, Verlet distance, averaging strain): error against CPU time (results/accuracy_cost*)"
 	@echo "make clean        remove build/ (the YADE cache stays)"
 
@@ -101,6 +101,7 @@ runs/bench_cells/cell_n%.json: | plugin
 
 bench-lammps: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
+	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps --together --repeats 5 --csv results/vs_lammps_together.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------
 # Each run is its output directory; its summary.json (written last, atomically) is the file target,
