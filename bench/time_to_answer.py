@@ -31,10 +31,10 @@ def finished(out, params):
     return json.loads(f.read_text()) if f.exists() else None
 
 
-def steps_done(out, start_iter):
-    """Time steps this run has made (the cold run's compression included; a warm run's from its source's last
-    step): the run's cost in units that do not depend on the machine, nor on how many sessions it took."""
-    return int(series(out)['iter'][-1]) - start_iter
+def steps_done(data, start_iter):
+    """Time steps a run has made, from its time series `data` (the cold run's compression included; a warm run's
+    from its source's last step): its cost in units that do not depend on the machine, nor on how many sessions it took."""
+    return int(data['iter'][-1]) - start_iter
 
 
 def resumed(out):
@@ -48,7 +48,7 @@ def so_far(out, transient, target, start_iter):
     f = mu_from_strains(out, (transient,))[transient]
     data = series(out)
     strain, first_iter = float(data['strain'][-1]), int(data['iter'][0])
-    steps = steps_done(out, start_iter)
+    steps = steps_done(data, start_iter)
     needed = transient + (strain - transient) * (f['err'] / target) ** 2
     wall = [float(l.split('(')[1].split()[0]) for l in open(out / 'log.txt') if l.startswith('strain ')]
     return {'finished': False, 'strain': strain, 'steps': steps, 'wall_s': wall[-1] if wall else None, 'mu_star': f['mean'],
@@ -77,7 +77,7 @@ def main(source, runs, out_dir, target, start_runs=True):
                 print(f'{case}: did not start, see {runs / case}/log.txt')
             continue
         result[case] = {'mu_star': s['mu_star']['mean'], 'err': s['mu_star']['err'], 'reached': s['stopped_at_target'],
-                        'strain': s['strain_reached'], 'steps': steps_done(runs / case, start_iter[case]),
+                        'strain': s['strain_reached'], 'steps': steps_done(series(runs / case), start_iter[case]),
                         'resumed': resumed(runs / case), 'cpu_s': s['cpu_time_s'], 'cpu_shear_s': s['cpu_time_shear_s'],
                         'mu_from_strain': {t0: f['mean'] for t0, f in mu_from_strains(runs / case, (0, 0.5, 1, 2, 4)).items()}}
         print(case, json.dumps(result[case]))
