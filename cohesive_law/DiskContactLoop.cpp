@@ -91,7 +91,7 @@ void DiskContactLoop::action()
 	const bool      kinetic = sumStress && periodic;
 	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
 	for (size_t id = 0; id < nBodies; id++) {
-		prefetchBodies(bodies, id);
+		prefetchForContacts(bodies, id);
 		const Body* b = bodies[id].get();
 		if (!b) {
 			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };

@@ -57,7 +57,7 @@ void DiskNewtonIntegrator::action()
 	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
 	Real                                 maxDisplacementFlag = 0; // as NewtonIntegrator::saveMaximaDisplacement
 	for (size_t id = 0; id < bodies.size(); id++) {
-		prefetchBodies(bodies, id);
+		prefetchForIntegration(bodies, id);
 		const Body* b = bodies[id].get();
 		if (!b) continue;
 		if (b->isClump() || b->isClumpMember()) throw std::runtime_error("DiskNewtonIntegrator: clumps are not supported.");

@@ -1,38 +1,61 @@
 // Software prefetch of the objects a loop over bodies reads (Body, then its State, Shape and Bound): they are
 // separate heap objects, and at a few thousand disks they are no longer in the cache when the loop gets there
 // (measured: two thirds of the integrator's time went to the first reads of each Body and State).
+// Each loop fetches the cache lines of the members it reads, found by their addresses: an object's lines depend on
+// where the allocator put it (a Sphere's radius, at byte 80, is never on the line of the object's start).
+// Always inlined: GCC finds a function made of prefetches "pure", and a call to a pure function whose result is unused
+// is deleted (before this, the earlier version of these prefetches was in the plugin's source but not in its code).
 #pragma once
 
 #include <core/Body.hpp>
 #include <core/Bound.hpp>
 #include <core/State.hpp>
+#include <pkg/common/Sphere.hpp>
+
+#include <cstdint>
 
 namespace yade {
 
-// Call at body `id` of a loop in increasing id over BodyContainer::body: fetches Body id + 16, and the parts of
-// Body id + 8 (its Body was fetched eight bodies ago, so reading its pointers does not wait). A body takes some
-// 20 ns in these loops, a read from memory some 100 ns.
-inline void prefetchBodies(const std::vector<shared_ptr<Body>>& bodies, size_t id)
-{
-	constexpr size_t ahead = 16;
-	if (id + ahead < bodies.size()) {
-		if (const Body* b = bodies[id + ahead].get()) {
-			__builtin_prefetch(&b->state);
-			__builtin_prefetch(&b->clumpId);
-		}
+namespace prefetch_detail {
+	constexpr size_t ahead = 16; // Body id + 16, and the parts of Body id + 8 (whose Body was fetched eight bodies ago):
+	                             // a body takes some 20 ns in these loops, a read from memory some 100 ns
+	// every cache line of [begin, end)
+	[[gnu::always_inline]] inline void lines(const void* begin, const void* end)
+	{
+		constexpr std::uintptr_t line = 64;
+		for (std::uintptr_t a = reinterpret_cast<std::uintptr_t>(begin) & ~(line - 1); a < reinterpret_cast<std::uintptr_t>(end); a += line)
+			__builtin_prefetch(reinterpret_cast<const void*>(a));
 	}
-	if (id + ahead / 2 < bodies.size()) {
-		if (const Body* b = bodies[id + ahead / 2].get()) {
-			const State* s = b->state.get();
-			__builtin_prefetch(&s->pos);
-			__builtin_prefetch(&s->angVel);
-			__builtin_prefetch(&s->blockedDOFs);
-			__builtin_prefetch(b->shape.get());
-			if (const Bound* bound = b->bound.get()) {
-				__builtin_prefetch(&bound->refPos);
-				__builtin_prefetch(&bound->sweepLength);
-			}
-		}
+	[[gnu::always_inline]] inline const Body* at(const std::vector<shared_ptr<Body>>& bodies, size_t id) { return id < bodies.size() ? bodies[id].get() : nullptr; }
+}
+
+// For DiskContactLoop's pass over the bodies, at body `id` of a loop in increasing id: the Body's flags and pointers,
+// the State's position, velocity and spin, the Sphere's radius.
+[[gnu::always_inline]] inline void prefetchForContacts(const std::vector<shared_ptr<Body>>& bodies, size_t id)
+{
+	using namespace prefetch_detail;
+	if (const Body* b = at(bodies, id + ahead)) lines(&b->flags, &b->shape + 1);
+	if (const Body* b = at(bodies, id + ahead / 2)) {
+		const State* s = b->state.get();
+		lines(&s->pos, &s->pos + 1);
+		lines(&s->vel, &s->angVel + 1); // with the mass, between them
+		if (const Shape* shape = b->shape.get()) __builtin_prefetch(&static_cast<const Sphere*>(shape)->radius);
+	}
+}
+
+// For DiskNewtonIntegrator, at body `id` of a loop in increasing id: the Body's pointers and clump id, the whole State
+// (position to blocked DOFs), the Bound's reference position and sweep length.
+[[gnu::always_inline]] inline void prefetchForIntegration(const std::vector<shared_ptr<Body>>& bodies, size_t id)
+{
+	using namespace prefetch_detail;
+	if (const Body* b = at(bodies, id + ahead)) {
+		lines(&b->state, &b->bound + 1);
+		__builtin_prefetch(&b->clumpId);
+	}
+	if (const Body* b = at(bodies, id + ahead / 2)) {
+		const State* s = b->state.get();
+		lines(&s->pos, &s->blockedDOFs + 1);
+		if (const Bound* bound = b->bound.get()) lines(&bound->refPos, &bound->sweepLength + 1);
 	}
 }
 
