@@ -97,11 +97,12 @@ void DiskContactLoop::action()
 			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };
 			continue;
 		}
-		const State& st = *b->state;
-		disks[id]       = Disk { st.pos[0], st.pos[1], st.vel[0], st.vel[1], st.angVel[2], radius(*b) };
+		const State&    st  = *b->state;
+		const Vector3r& pos = st.se3.position; // st.pos, without the load of the reference (prefetch_bodies.h)
+		disks[id]           = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], radius(*b) };
 		if (kinetic && b->isDynamic()) {
-			const Real m = st.mass, ux = st.vel[0] - L(0, 0) * st.pos[0] - L(0, 1) * st.pos[1],
-			           uy = st.vel[1] - L(1, 0) * st.pos[0] - L(1, 1) * st.pos[1];
+			const Real m = st.mass, ux = st.vel[0] - L(0, 0) * pos[0] - L(0, 1) * pos[1],
+			           uy = st.vel[1] - L(1, 0) * pos[0] - L(1, 1) * pos[1];
 			mass += m;
 			mux += m * ux;
 			muy += m * uy;

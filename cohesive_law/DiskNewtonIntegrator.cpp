@@ -62,6 +62,7 @@ void DiskNewtonIntegrator::action()
 		if (!b) continue;
 		if (b->isClump() || b->isClumpMember()) throw std::runtime_error("DiskNewtonIntegrator: clumps are not supported.");
 		State*     s     = b->state.get();
+		Vector3r&  pos   = s->se3.position; // s->pos, without the load of the reference (prefetch_bodies.h)
 		const bool fixed = s->blockedDOFs == State::DOF_ALL;
 		if (!fixed) {
 			if (unsigned(s->blockedDOFs) != disk)
@@ -74,26 +75,26 @@ void DiskNewtonIntegrator::action()
 			s->angVel[2] += dt * m[2] / s->inertia[2];
 		}
 		if (kick) { // the velocity change of the mean flow at this body
-			s->vel[0] += dV(0, 0) * s->pos[0] + dV(0, 1) * s->pos[1] + dV(0, 2) * s->pos[2];
-			s->vel[1] += dV(1, 0) * s->pos[0] + dV(1, 1) * s->pos[1] + dV(1, 2) * s->pos[2];
-			s->vel[2] += dV(2, 0) * s->pos[0] + dV(2, 1) * s->pos[1] + dV(2, 2) * s->pos[2];
+			s->vel[0] += dV(0, 0) * pos[0] + dV(0, 1) * pos[1] + dV(0, 2) * pos[2];
+			s->vel[1] += dV(1, 0) * pos[0] + dV(1, 1) * pos[1] + dV(1, 2) * pos[2];
+			s->vel[2] += dV(2, 0) * pos[0] + dV(2, 1) * pos[1] + dV(2, 2) * pos[2];
 			s->angVel[2] += dSpinZ;
 		}
-		s->pos[0] += s->vel[0] * dt;
-		s->pos[1] += s->vel[1] * dt;
-		s->pos[2] += s->vel[2] * dt;
+		pos[0] += s->vel[0] * dt;
+		pos[1] += s->vel[1] * dt;
+		pos[2] += s->vel[2] * dt;
 		const Real half = 0.5 * s->angVel[2] * dt; // half the rotation about z
 		if (half != 0) {
 			Real c, sn;
 			halfTurn(half, c, sn);
-			Quaternionr& q = s->ori; // (c, 0, 0, sn) * q, normalized
+			Quaternionr& q = s->se3.orientation; // (c, 0, 0, sn) * q, normalized
 			const Real w = c * q.w() - sn * q.z(), x = c * q.x() - sn * q.y(), y = c * q.y() + sn * q.x(), z = c * q.z() + sn * q.w();
 			const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
 			q            = Quaternionr(k * w, k * x, k * y, k * z);
 		}
 		if (b->bound) { // how far the body is from where the collider last saw it, in units of its sweep length
 			const Vector3r& ref  = b->bound->refPos;
-			const Real      disp = math::max(math::abs(s->pos[0] - ref[0]), math::max(math::abs(s->pos[1] - ref[1]), math::abs(s->pos[2] - ref[2])));
+			const Real      disp = math::max(math::abs(pos[0] - ref[0]), math::max(math::abs(pos[1] - ref[1]), math::abs(pos[2] - ref[2])));
 			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < b->bound->sweepLength) ? Real(0.5) : Real(2));
 		}
 	}

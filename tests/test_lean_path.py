@@ -5,6 +5,11 @@ state they must stay together to round-off: measured 4e-10 in velocity and 1e-11
 2000 steps of a dense cohesive sheared cell (vmax 1.7). The bounds below leave a factor of 100 to 1000
 for another compiler or machine, and are still 7 orders of magnitude below any physical difference.
 """
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
 import pytest
 
 STEPS = 2000
@@ -56,3 +61,17 @@ def test_lean_path_refuses_what_it_does_not_integrate(scene):
     assert 'out of the plane z = 0' in r['off_plane']
     assert 'damping must be 0' in r['damping']
     assert r['disks'] is None
+
+
+@pytest.mark.parametrize('action, least', [('DiskContactLoop', 8), ('DiskNewtonIntegrator', 4)])
+def test_lean_loops_prefetch_the_bodies_in_the_built_plugin(action, least):
+    # not physics, but it was lost once without a trace: GCC found the prefetch helper "pure" and deleted its calls,
+    # and only the machine code showed it. Counted today: 10 in the contact loop, 4 in the integrator.
+    plugin = Path(__file__).resolve().parent.parent / 'build' / 'plugin' / 'libcohesive_law.so'
+    if not shutil.which('objdump'):
+        pytest.skip('objdump (binutils) is not installed')
+    assert plugin.exists(), f'{plugin} is missing: run `make plugin`'
+    code = subprocess.run(['objdump', '-d', '-C', str(plugin)], capture_output=True, text=True, check=True).stdout
+    body = re.search(rf'<yade::{action}::action\(\)>:\n(.*?)\n\n', code, re.S)
+    assert body, f'{action}::action is not in {plugin}'
+    assert len(re.findall(r'\bprefetcht0\b', body.group(1))) >= least
