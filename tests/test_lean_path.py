@@ -60,6 +60,7 @@ def test_lean_path_refuses_what_it_does_not_integrate(scene):
     assert "blockedDOFs 'zXY'" in r['free_in_z']
     assert 'out of the plane z = 0' in r['off_plane']
     assert 'damping must be 0' in r['damping']
+    assert 'not a Sphere' in r['clump'] or 'clumps are not supported' in r['clump']  # the clump's own body, or its members
     assert r['disks'] is None
 
 

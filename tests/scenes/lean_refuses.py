@@ -1,5 +1,5 @@
 # What the lean 2D path refuses, each with the message it raises: a sphere free to move in z, a body
-# off the plane z = 0, numerical damping. Prints RESULT {case: message or None}.
+# off the plane z = 0, numerical damping, a clump. Prints RESULT {case: message or None}.
 import json
 
 from yade import O
@@ -19,6 +19,8 @@ def attempt(case):
     if case == 'off_plane':
         b.state.pos = Vector3(0.99, 0, 0.1)
     O.bodies.append([a, b])
+    if case == 'clump':
+        O.bodies.clump([0, 1])
     O.engines = cohesive_engines()
     if case == 'damping':
         O.engines[-1].damping = 0.2
@@ -30,4 +32,4 @@ def attempt(case):
     return None
 
 
-print('RESULT ' + json.dumps({c: attempt(c) for c in ('free_in_z', 'off_plane', 'damping', 'disks')}))
+print('RESULT ' + json.dumps({c: attempt(c) for c in ('free_in_z', 'off_plane', 'damping', 'clump', 'disks')}))
