@@ -7,8 +7,10 @@ seconds of its process. With --together, the engines of a repeat run at the same
 Prints every run, the medians and the ratios per n, and writes them to a CSV.
 Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps]
        [--together] [--csv results/vs_lammps.csv]
+       python3 bench/vs_lammps.py --from-csv results/vs_lammps_together*.csv   (the summary of saved runs)
 """
 import argparse
+import csv
 import os
 import statistics
 import subprocess
@@ -42,6 +44,21 @@ def run(engine, n, steps):
     return dict(kv.split('=') for kv in lines[-1].split()[1:])
 
 
+def summarize(rows, engines, ns):
+    print('\nmedian disk-steps per CPU second; lean / LAMMPS also per repeat (runs next to each other) and best / best')
+    print('n      ' + ' '.join(f'{e:>12}' for e in engines) + '   lean / LAMMPS   per repeat          best / best')
+    for n in ns:
+        runs = {e: [float(r['disk_steps_per_s']) for r in rows if int(r['n']) == n and r['engine'] == e] for e in engines}
+        line = f'{n:<6} ' + ' '.join(f'{statistics.median(runs[e]):>12.3g}' for e in engines)
+        if {'yade', 'lammps'} <= set(engines):
+            paired = ', '.join(f'{y / l:.2f}' for y, l in zip(runs['yade'], runs['lammps']))
+            line += (f"   {statistics.median(runs['yade']) / statistics.median(runs['lammps']):>13.2f}   {paired:<18}"
+                     f"  {max(runs['yade']) / max(runs['lammps']):.2f}")
+        if {'yade', 'yade-stock'} <= set(engines):
+            line += f"   lean / stock {statistics.median(runs['yade']) / statistics.median(runs['yade-stock']):.2f}"
+        print(line)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--n', type=int, nargs='+', default=[1000, 4000])
@@ -52,7 +69,13 @@ def main():
     ap.add_argument('--together', action='store_true',
                     help="run a repeat's engines at the same time, one core each (as many cores as engines): "
                          'the load of a shared machine then hits both alike, far less noise in the ratio than in turn')
+    ap.add_argument('--from-csv', nargs='+', metavar='CSV', help='summarize these saved runs instead of running')
     a = ap.parse_args()
+    if a.from_csv:
+        rows = [{**r, 'source': f} for f in a.from_csv for r in csv.DictReader(open(f))]
+        engines = [e for e in ENGINES if any(r['engine'] == e for r in rows)]
+        summarize(rows, engines, sorted({int(r['n']) for r in rows}))
+        return
     if a.together and len(a.engines) > (os.cpu_count() or 1):
         raise SystemExit(f'--together runs {len(a.engines)} engines at once: this machine has {os.cpu_count()} cores')
     rows = []
@@ -66,19 +89,7 @@ def main():
             for r in results:
                 rows.append({**r, 'n': n, 'repeat': rep, 'together': a.together})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
-    engines = a.engines
-    print('\nmedian disk-steps per CPU second; lean / LAMMPS also per repeat (runs next to each other) and best / best')
-    print('n      ' + ' '.join(f'{e:>12}' for e in engines) + '   lean / LAMMPS   per repeat          best / best')
-    for n in a.n:
-        runs = {e: [float(r['disk_steps_per_s']) for r in rows if r['n'] == n and r['engine'] == e] for e in engines}
-        line = f'{n:<6} ' + ' '.join(f'{statistics.median(runs[e]):>12.3g}' for e in engines)
-        if {'yade', 'lammps'} <= set(engines):
-            paired = ', '.join(f'{y / l:.2f}' for y, l in zip(runs['yade'], runs['lammps']))
-            line += (f"   {statistics.median(runs['yade']) / statistics.median(runs['lammps']):>13.2f}   {paired:<18}"
-                     f"  {max(runs['yade']) / max(runs['lammps']):.2f}")
-        if {'yade', 'yade-stock'} <= set(engines):
-            line += f"   lean / stock {statistics.median(runs['yade']) / statistics.median(runs['yade-stock']):.2f}"
-        print(line)
+    summarize(rows, a.engines, a.n)
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
         cols = sorted({k for r in rows for k in r})
