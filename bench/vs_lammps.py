@@ -7,7 +7,7 @@ seconds of its process. With --together, the engines of a repeat run at the same
 Prints every run, the medians and the ratios per n, and writes them to a CSV.
 Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps]
        [--together] [--csv results/vs_lammps.csv]
-       python3 bench/vs_lammps.py --from-csv results/vs_lammps_together*.csv   (the summary of saved runs)
+       python3 bench/vs_lammps.py --from-csv results/vs_lammps_together_se3.csv   (the summary of a saved run)
 """
 import argparse
 import csv
@@ -72,7 +72,10 @@ def main():
     ap.add_argument('--from-csv', nargs='+', metavar='CSV', help='summarize these saved runs instead of running')
     a = ap.parse_args()
     if a.from_csv:
-        rows = [{**r, 'source': f} for f in a.from_csv for r in csv.DictReader(open(f))]
+        rows = []
+        for f in a.from_csv:
+            with open(f, newline='') as fh:
+                rows += csv.DictReader(fh)
         engines = [e for e in ENGINES if any(r['engine'] == e for r in rows)]
         summarize(rows, engines, sorted({int(r['n']) for r in rows}))
         return

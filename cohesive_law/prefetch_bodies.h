@@ -36,9 +36,8 @@ namespace prefetch_detail {
 // silently gone. (offsetof on these classes is conditionally supported; GCC gives the layout's offsets.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Winvalid-offsetof"
-static_assert(offsetof(Body, flags) < offsetof(Body, state) && offsetof(Body, state) < offsetof(Body, shape)
-                      && offsetof(Body, shape) < offsetof(Body, bound),
-              "prefetch_bodies.h: Body's members flags, state, shape, bound are not in this order");
+static_assert(offsetof(Body, state) < offsetof(Body, shape) && offsetof(Body, shape) < offsetof(Body, bound),
+              "prefetch_bodies.h: Body's members state, shape, bound are not in this order");
 static_assert(offsetof(State, se3) < offsetof(State, vel) && offsetof(State, vel) < offsetof(State, mass)
                       && offsetof(State, mass) < offsetof(State, angVel) && offsetof(State, angVel) < offsetof(State, inertia)
                       && offsetof(State, inertia) < offsetof(State, blockedDOFs),
@@ -46,12 +45,12 @@ static_assert(offsetof(State, se3) < offsetof(State, vel) && offsetof(State, vel
 static_assert(offsetof(Bound, refPos) < offsetof(Bound, sweepLength), "prefetch_bodies.h: Bound's refPos is not before sweepLength");
 #pragma GCC diagnostic pop
 
-// For DiskContactLoop's pass over the bodies, at body `id` of a loop in increasing id: the Body's flags and pointers,
-// the State's position (se3), velocity, mass and spin, the Sphere's radius.
+// For DiskContactLoop's pass over the bodies, at body `id` of a loop in increasing id: the Body's state and shape
+// pointers, the State's position (se3), velocity, mass and spin, the Sphere's radius.
 [[gnu::always_inline]] inline void prefetchForContacts(const std::vector<shared_ptr<Body>>& bodies, size_t id)
 {
 	using namespace prefetch_detail;
-	if (const Body* b = at(bodies, id + ahead)) lines(&b->flags, &b->shape + 1);
+	if (const Body* b = at(bodies, id + ahead)) lines(&b->state, &b->shape + 1);
 	if (const Body* b = at(bodies, id + ahead / 2)) {
 		const State* s = b->state.get();
 		lines(&s->se3, &s->angVel + 1); // velocity and mass between them
