@@ -109,17 +109,35 @@ bench-lammps: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n400
 # continues from its last checkpoint) and a finished run is never recomputed. A run's directory name
 # holds every setting that differs between runs, so changed inputs are new targets.
 RESULTS ?= runs/campaign
-ETA ?= 0 10 30 50 70
-I ?= 0.01 0.025 0.05 0.1 0.2 0.3
+# Committed runs (summary, parameters, coarsened series; no states) that stand for finished runs of the same
+# directory under RESULTS: a missing run found there is restored, not recomputed. REUSE= recomputes all.
+REUSE ?= results/campaign
+# Plane shear: each point KAPPA:ETA:I runs until mu* is known to +-max(TOL_ABS, TOL_REL |mu*|) (the adaptive
+# stop, over the steady window the data give, at least TRANSIENT strain discarded), or STRAIN, or MAX_STEPS.
 N ?= 1000
-STRAIN ?= 10
-TRANSIENT ?= 4
+STRAIN ?= 2000
+TRANSIENT ?= 1
+TOL_REL ?= 0.02
+TOL_ABS ?= 0.005
+MAX_STEPS ?= 30000000
 SHEAR_OPTS ?=
+# the grid: the paper's at kappa = kn/P = 1e4, a coarser one at 1e5, a few points at 1e3 and 1e6, and the
+# points that test which combination of eta and kappa mu* depends on (results/campaign.md); cheap ones first
+grid = $(foreach k,$(1),$(foreach e,$(2),$(foreach i,$(3),$(k):$(e):$(i))))
+CAMPAIGN_POINTS := $(call grid,1e4,0 10 30,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,0 10 30,0.2 0.1 0.025) \
+  $(call grid,3e4 9e4,30,0.1 0.025) $(call grid,1e3,0 10,0.2 0.1 0.025) \
+  $(call grid,1e4,50 70,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,50 70,0.2 0.1 0.025) $(call grid,1e6,10 30,0.1)
+# `make shear ETA="0 30" I="0.05 0.1" KAPPA=1e5` runs that grid instead (what is not given: the paper's values)
+ETA ?=
+I ?=
+KAPPA ?=
+SHEAR_POINTS ?= $(if $(strip $(ETA)$(I)$(KAPPA)),$(call grid,$(or $(KAPPA),1e4),$(or $(ETA),0 10 30 50 70),$(or $(I),0.01 0.025 0.05 0.1 0.2 0.3)),$(CAMPAIGN_POINTS))
 empty :=
 space := $(empty) $(empty)
 opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
-SHEAR_DIR := $(RESULTS)/shear_n$(N)_strain$(STRAIN)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
-SHEAR_RUNS := $(foreach e,$(ETA),$(foreach i,$(I),$(SHEAR_DIR)/I$(i)_eta$(e)/summary.json))
+SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_steps$(MAX_STEPS)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
+point_word = $(word $(2),$(subst :, ,$(1)))
+SHEAR_RUNS := $(foreach p,$(SHEAR_POINTS),$(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)/summary.json)
 
 # incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes measured
 # steady at H = 30: Bo 0, 50, 100 at 21, 27, 32 deg (kappa 1e3), Bo 200 at 32 deg (kappa 1e4; it accelerates
@@ -131,55 +149,75 @@ LENGTH ?= 40
 KAPPA_INCLINE ?= 1e4
 DURATION ?= 600
 TRANSIENT_TIME ?= 300
-RAMP_RATE ?= 0.02
+RAMP_RATE ?= 0.02 0.01
 RAMP_TRANSIENT ?= 100
 INCLINE_OPTS ?=
+REPLICAS ?= 1
 INCLINE_DIR := $(RESULTS)/incline_H$(H)_L$(LENGTH)_k$(KAPPA_INCLINE)$(call opts_tag,$(INCLINE_OPTS))
 pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
 INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json)
-RAMP_RUNS := $(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))_rate$(RAMP_RATE)_from$(RAMP_TRANSIENT)/summary.json)
+RAMP_RUNS := $(foreach r,$(RAMP_RATE),$(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))_rate$(r)_from$(RAMP_TRANSIENT)/summary.json))
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
 progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
 
-.PHONY: shear incline ramps runs law figures report campaign quick shear-table
+.PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect bad-input-table
 shear: $(SHEAR_RUNS)
 incline: $(INCLINE_RUNS)
 ramps: $(RAMP_RUNS)
 runs: $(ALL_RUNS)
 
-$(SHEAR_DIR)/%/summary.json: | plugin
-	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(subst _eta, eta=,$(patsubst I%,I=%,$*)) \
-	  n=$(N) strain=$(STRAIN) transient_strain=$(TRANSIENT) $(SHEAR_OPTS) out=$(@D) >> $(@D).log 2>&1 \
-	  || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+# every variable that reaches a run, checked by the scenes' own rules before any run starts
+CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
+  DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS
+.PHONY: check-vars
+check-vars:
+	@$(PYTHON) yade_scripts/check_campaign.py $(foreach v,$(CHECKED_VARS),'$(v)=$($(v))')
+
+# a run found in REUSE (the same path below RESULTS) is copied, not run; fails when there is none
+restored = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/summary.json" ] \
+  && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/ && echo "restored $(@D) from $(REUSE)"
+started = mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
+failed = { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+
+# $* = k<kappa>/I<I>_eta<eta>
+shear_kappa = $(patsubst k%,%,$(firstword $(subst /, ,$(1))))
+shear_I = $(patsubst I%,%,$(firstword $(subst _, ,$(lastword $(subst /, ,$(1))))))
+shear_eta = $(patsubst eta%,%,$(lastword $(subst _, ,$(lastword $(subst /, ,$(1))))))
+shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_kappa,$*) n=$(N) strain=$(STRAIN) \
+  transient_strain=$(TRANSIENT) target_rel_error=$(TOL_REL) target_error=$(TOL_ABS) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
+$(SHEAR_DIR)/%/summary.json: | plugin check-vars
+	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
+	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args) >> $(@D).log 2>&1 || $(failed); }
 	$(call progress,$(SHEAR_RUNS))
 
-$(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin
-	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
-	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) \
-	  out=$(@D) >> $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+incline_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE)
+$(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin check-vars
+	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
+	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) \
+	  transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || $(failed); }
 	$(call progress,$(INCLINE_RUNS))
 
-$(INCLINE_DIR)/ramp_%_rate$(RAMP_RATE)_from$(RAMP_TRANSIENT)/summary.json: | plugin
-	@mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py protocol=ramp $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) \
-	  H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE) ramp_rate=$(RAMP_RATE) transient=$(RAMP_TRANSIENT) duration=1e5 \
-	  $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+# $* = Bo<Bo>_theta<theta>_rate<rate>
+ramp_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$(firstword $(subst _rate, ,$*)))) H=$(H) L=$(LENGTH) \
+  kappa=$(KAPPA_INCLINE) ramp_rate=$(lastword $(subst _rate, ,$*))
+$(INCLINE_DIR)/ramp_%_from$(RAMP_TRANSIENT)/summary.json: | plugin check-vars
+	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
+	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) \
+	  transient=$(RAMP_TRANSIENT) duration=1e5 $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || $(failed); }
 	$(call progress,$(RAMP_RUNS))
 
 # the same shear runs as a yade-batch table: bin/yade-batch -j 2 <table> yade_scripts/plane_shear.py
 shear-table:
 	@mkdir -p $(SHEAR_DIR)
-	@{ echo "I eta n strain transient_strain $(foreach o,$(SHEAR_OPTS),$(word 1,$(subst =, ,$(o)))) out"; \
-	  $(foreach e,$(ETA),$(foreach i,$(I),echo "$(i) $(e) $(N) $(STRAIN) $(TRANSIENT) $(foreach o,$(SHEAR_OPTS),$(word 2,$(subst =, ,$(o)))) $(SHEAR_DIR)/I$(i)_eta$(e)";)) \
+	@{ echo "I eta kappa n strain transient_strain target_rel_error target_error max_steps $(foreach o,$(SHEAR_OPTS),$(word 1,$(subst =, ,$(o)))) out"; \
+	  $(foreach p,$(SHEAR_POINTS),echo "$(call point_word,$(p),3) $(call point_word,$(p),2) $(call point_word,$(p),1) $(N) $(STRAIN) $(TRANSIENT) $(TOL_REL) $(TOL_ABS) $(MAX_STEPS) $(foreach o,$(SHEAR_OPTS),$(word 2,$(subst =, ,$(o)))) $(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)";) \
 	} > $(SHEAR_DIR)/campaign.table; echo $(SHEAR_DIR)/campaign.table
 
 # analysis: the law table, the figures, the report; each remade when a run it reads is newer
 # the linear law is fitted up to LAW_I_MAX: above I ~ 0.2 mu* bends below the line (measured, eta = 0)
 LAW_I_MAX ?= 0.2
 $(RESULTS)/law.json: $(SHEAR_RUNS)
-	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --I-max $(LAW_I_MAX)
+	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --points $(RESULTS)/points.csv --I-max $(LAW_I_MAX)
 
 $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
 	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX) && touch $@
@@ -191,9 +229,20 @@ law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done
 report: $(RESULTS)/report.md
 campaign: report
+# the runs alone (what a long background campaign runs; the analysis then reads them or their collected copy)
+campaign-runs: runs
+
+# finished runs of RESULTS copied into PUBLISH (summaries, coarsened gzipped series; never states) to commit
+PUBLISH ?= results/campaign
+collect:
+	$(PYTHON) -m analysis.collect $(RESULTS) $(PUBLISH)
+
+# docs/bad_inputs.md: every bad input of tests/test_bad_input.py and what it gets
+bad-input-table: plugin
+	WRITE_BAD_INPUT_TABLE=1 $(PYTHON) -m pytest -q tests/test_bad_input.py
 
 # everything end to end in a few minutes (what `make test` exercises)
-QUICK := N=200 ETA="0 30" I="0.05 0.1 0.2" STRAIN=3 TRANSIENT=1 \
+QUICK := N=200 ETA="0 30" I="0.05 0.1 0.2" STRAIN=5 TRANSIENT=1 REUSE= \
   INCLINE="0:21 20:32" RAMP="0:21" H=10 LENGTH=20 KAPPA_INCLINE=1e3 DURATION=120 TRANSIENT_TIME=60 RAMP_TRANSIENT=30 RAMP_RATE=0.1
 QUICK_RESULTS ?= runs/quick
 quick:

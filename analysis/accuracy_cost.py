@@ -23,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.steady import friction_from_stress, steady_window
-from yade_scripts.run_io import atomic_write_csv, atomic_write_text
+from common.steady import friction_from_stress, steady_window
+from common.run_io import atomic_write_csv, atomic_write_text
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from accuracy_cost import BASE, POINTS, SWEEPS, reference, run_dir, values  # noqa: E402  (the sweep's own definition)

@@ -18,7 +18,7 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.incline_profiles import bulk_mask  # noqa: E402
+from common.incline_profiles import bulk_mask  # noqa: E402
 from analysis.law import fit_linear, law_table, load_runs, points  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
@@ -41,56 +41,74 @@ def colours(keys):
     return {k: cmap(i / max(1, len(keys) - 1) * 0.9) for i, k in enumerate(keys)}
 
 
+def kappa_panels(keys):
+    """The stiffness levels among (kappa, eta) keys, sorted."""
+    return sorted({k for k, _ in keys})
+
+
 def fig2a(runs, out_dir, I_max=np.inf):
-    fig, ax = plt.subplots(figsize=(5, 4))
-    steady, unsteady = points(runs, 'mu_star', steady=True), points(runs, 'mu_star', steady=False)
-    col = colours(sorted(set(steady) | set(unsteady)))
-    for eta, c in col.items():
-        if eta in steady:
-            I, mu, err = steady[eta]
-            fitted = I <= I_max
-            ax.errorbar(I[fitted], mu[fitted], yerr=err[fitted], fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
-            if np.any(~fitted):  # steady but beyond the fitted range: lighter
-                ax.errorbar(I[~fitted], mu[~fitted], yerr=err[~fitted], fmt='o', color=c, alpha=0.4, capsize=2)
-            if np.count_nonzero(fitted) >= 2:
-                f = fit_linear(I[fitted], mu[fitted], err[fitted])
-                x = np.linspace(0, I[fitted].max() * 1.05, 50)
-                ax.plot(x, f['intercept'] + f['slope'] * x, '-', color=c, lw=1)
-        if eta in unsteady:
-            I, mu, err = unsteady[eta]
-            ax.errorbar(I, mu, yerr=err, fmt='o', mfc='none', color=c, capsize=2,
-                        label=None if eta in steady else f'η = {eta:g} (not steady)')
-    ax.set_xlabel('inertial number I = γ̇ √(m/P)')
-    ax.set_ylabel('effective friction μ* = τ/P')
-    ax.set_xlim(left=0)
-    ax.legend(fontsize=8)
+    """mu*(I) per eta, one panel per kappa; open: not steady or banded (left out of the fits)."""
+    good, bad = points(runs, 'mu_star', 'usable'), points(runs, 'mu_star', 'rejected')
+    kappas = kappa_panels(set(good) | set(bad))
+    fig, axes = plt.subplots(1, len(kappas), figsize=(4.6 * len(kappas), 4), squeeze=False, sharey=True)
+    col = colours(sorted({eta for _, eta in set(good) | set(bad)}))
+    for ax, kap in zip(axes[0], kappas):
+        for eta, c in col.items():
+            k = (kap, eta)
+            if k in good:
+                I, mu, err = good[k]
+                fitted = I <= I_max
+                ax.errorbar(I[fitted], mu[fitted], yerr=err[fitted], fmt='o', color=c, capsize=2, label=f'η = {eta:g}')
+                if np.any(~fitted):  # usable but beyond the fitted range: lighter
+                    ax.errorbar(I[~fitted], mu[~fitted], yerr=err[~fitted], fmt='o', color=c, alpha=0.4, capsize=2)
+                if np.count_nonzero(fitted) >= 2:
+                    f = fit_linear(I[fitted], mu[fitted], err[fitted])
+                    x = np.linspace(0, I[fitted].max() * 1.05, 50)
+                    ax.plot(x, f['intercept'] + f['slope'] * x, '-', color=c, lw=1)
+            if k in bad:
+                I, mu, err = bad[k]
+                ax.errorbar(I, mu, yerr=err, fmt='o', mfc='none', color=c, capsize=2,
+                            label=None if k in good else f'η = {eta:g} (not steady or banded)')
+        ax.set_title(f'κ = kn/P = {kap:g}', fontsize=9)
+        ax.set_xlabel('inertial number I = γ̇ √(m/P)')
+        ax.set_xlim(left=0)
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel('effective friction μ* = τ/P (open: not steady or banded)')
     return save(fig, out_dir, 'fig2a_mu_of_I')
 
 
 def fig2b(table, out_dir):
-    fig, ax = plt.subplots(figsize=(5, 4))
-    eta = np.array(list(table))
-    ax.errorbar(eta, [table[e]['mu_s'] for e in eta], yerr=[table[e]['mu_s_err'] for e in eta], fmt='s', capsize=2,
-                label='μs*')
-    ax.errorbar(eta, [table[e]['b'] for e in eta], yerr=[table[e]['b_err'] for e in eta], fmt='o', capsize=2, label='b')
-    ax.set_xlabel('cohesion number η = Nc/(P d)')
-    ax.set_ylabel('law parameters (dimensionless)')
-    ax.legend(fontsize=8)
+    """mu_s*(eta) and b(eta), one series per kappa."""
+    fig, (ax_mu, ax_b) = plt.subplots(1, 2, figsize=(9, 3.8))
+    for marker, kap in zip('sodv^', kappa_panels(table)):
+        keys = [k for k in table if k[0] == kap]
+        eta = np.array([e for _, e in keys])
+        ax_mu.errorbar(eta, [table[k]['mu_s'] for k in keys], yerr=[table[k]['mu_s_err'] for k in keys], fmt=marker + '-',
+                       capsize=2, label=f'κ = {kap:g}')
+        ax_b.errorbar(eta, [table[k]['b'] for k in keys], yerr=[table[k]['b_err'] for k in keys], fmt=marker + '-',
+                      capsize=2, label=f'κ = {kap:g}')
+    for ax, label in ((ax_mu, 'μs* (quasi-static friction)'), (ax_b, 'b (slope in I)')):
+        ax.set_xlabel('cohesion number η = Nc/(P d)')
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
     return save(fig, out_dir, 'fig2b_law_params')
 
 
 def nu_z(runs, out_dir):
     fig, (ax_nu, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
     nu, z = points(runs, 'nu'), points(runs, 'z')
-    col = colours(nu)
-    for eta, c in col.items():
-        ax_nu.errorbar(*nu[eta][:2], yerr=nu[eta][2], fmt='o-', color=c, capsize=2, label=f'η = {eta:g}')
-        ax_z.errorbar(*z[eta][:2], yerr=z[eta][2], fmt='o-', color=c, capsize=2, label=f'η = {eta:g}')
+    col = colours(sorted({eta for _, eta in nu}))
+    styles = dict(zip(kappa_panels(nu), ['o-', 's--', 'd:', 'v-.', '^-']))
+    for k in nu:
+        kap, eta = k
+        label = f'η = {eta:g}, κ = {kap:g}'
+        ax_nu.errorbar(*nu[k][:2], yerr=nu[k][2], fmt=styles[kap], color=col[eta], capsize=2, label=label)
+        ax_z.errorbar(*z[k][:2], yerr=z[k][2], fmt=styles[kap], color=col[eta], capsize=2, label=label)
     for ax, label in ((ax_nu, 'solid fraction ν'), (ax_z, 'coordination number z (all disks)')):
         ax.set_xlabel('inertial number I')
         ax.set_ylabel(label)
         ax.set_xlim(left=0)
-        ax.legend(fontsize=8)
+    ax_nu.legend(fontsize=6, ncol=2)
     return save(fig, out_dir, 'nu_z_of_I')
 
 
@@ -119,7 +137,7 @@ def load_incline(roots):
 
 
 def surface_of(prof):
-    from analysis.incline_profiles import surface_height
+    from common.incline_profiles import surface_height
     return surface_height(prof['y'], prof['nu'])
 
 
@@ -136,23 +154,29 @@ def incline_layers(incline):
     return np.array(I), np.array(eta), np.array(mu), np.array(kappa)
 
 
-def fig2cf(table, incline, out_dir):
+def fig2cf(table, incline, out_dir, kappa=1e4):
+    """The plane-shear law at `kappa` against the bulk layers of the incline runs at the same kappa (and, as
+    light crosses, at any other)."""
     fig, axes = plt.subplots(1, len(FIG2CF_I), figsize=(3.2 * len(FIG2CF_I), 3.4), sharey=True)
-    eta = np.array(list(table), dtype=float)
+    keys = [k for k in table if k[0] == kappa]
+    eta = np.array([e for _, e in keys], dtype=float)
     layer_I, layer_eta, layer_mu, layer_kappa = incline_layers(incline)
     for ax, I in zip(axes, FIG2CF_I):
-        law = np.array([table[e]['mu_s'] + table[e]['b'] * I for e in table])
+        law = np.array([table[k]['mu_s'] + table[k]['b'] * I for k in keys])
         # errors of mu_s and b combined as if independent (they are anti-correlated: an overestimate)
-        err = np.array([np.hypot(table[e]['mu_s_err'], I * table[e]['b_err']) for e in table])
-        ax.errorbar(eta, law, yerr=err, fmt='s-', capsize=2, label='plane shear law')
-        for marker, kappa in zip('.x+', sorted(set(layer_kappa))):
-            near = (np.abs(layer_I / I - 1) < I_BAND) & (layer_kappa == kappa)
+        err = np.array([np.hypot(table[k]['mu_s_err'], I * table[k]['b_err']) for k in keys])
+        if len(keys):
+            ax.errorbar(eta, law, yerr=err, fmt='s-', capsize=2, label=f'plane shear law, κ = {kappa:g}')
+        for kap in sorted(set(layer_kappa)):
+            near = (np.abs(layer_I / I - 1) < I_BAND) & (layer_kappa == kap)
             if np.any(near):
-                ax.plot(layer_eta[near], layer_mu[near], marker, alpha=0.5, label=f'incline layers, κ = {kappa:g}')
+                same = kap == kappa
+                ax.plot(layer_eta[near], layer_mu[near], '.' if same else 'x', alpha=0.6 if same else 0.25,
+                        label=f'incline layers, κ = {kap:g}')
         ax.set_title(f'I = {I:g} (incline: ±{I_BAND:.0%})', fontsize=9)
         ax.set_xlabel('cohesion number η')
     axes[0].set_ylabel('effective friction μ*')
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=7)
     return save(fig, out_dir, 'fig2cf_mu_of_eta')
 
 

@@ -3,10 +3,13 @@
 
     python3 -m analysis.law RUNS_DIR [--out law.json] [--csv law.csv]   prints the table, writes it
 
-Steady-state rule (per run): the first transient_strain strain units are discarded (the scene does it
-and states it in summary.json); a run then counts as steady when its time-averaged sigma_yy matches the
-imposed pressure, |<sigma_yy>/P - 1| <= max(PRESSURE_TOLERANCE, 3 err), i.e. the height has stopped
-drifting on average. Runs that fail it are listed, drawn open in the figures and left out of the fits.
+Steady-state rule (per run): the transient is discarded as the data say (the scene's window: MSER on
+sigma_xy, sigma_yy and nu, at least transient_strain; summary.json states it); a run then counts as steady
+when its time-averaged sigma_yy matches the imposed pressure, |<sigma_yy>/P - 1| <= max(PRESSURE_TOLERANCE,
+3 err), i.e. the height has stopped drifting on average, and mu* and nu do not drift over the window (the
+halves agree within DRIFT_Z errors). A run is homogeneous when its velocity profiles over 1-strain windows
+stay close to the imposed linear one (common.homogeneity). Runs that are not steady or not homogeneous are
+listed, drawn apart in the figures and left out of the fits. A point is (kappa, eta); each is fitted alone.
 """
 import argparse
 import json
@@ -17,24 +20,38 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import curve_fit
 
-from analysis.steady import friction_from_stress, steady_window
-from yade_scripts.run_io import atomic_write_csv, atomic_write_text
+from common.homogeneity import homogeneity
+from common.run_io import atomic_write_csv, atomic_write_text, series_file
+from common.steady import friction_from_stress, shear_steady_window, steady_window
 
 PRESSURE_TOLERANCE = 0.03
 
 
 def load_runs(root):
     """Every finished run under root (a directory holding summary.json), with its params.json. mu* and its
-    error are recomputed from the run's time series (analysis.steady.friction_from_stress over strain >=
-    transient_strain), so that every run is analysed by the same, current rule."""
+    error are recomputed from the run's time series (common.steady.friction_from_stress over the steady window
+    the run chose from its full series, or that shear_steady_window finds for a run that did not), so that
+    every run is analysed by the same, current rule, from a full or a coarsened (results/) series alike."""
     runs = []
     for p in sorted(Path(root).rglob('summary.json')):
         s = json.loads(p.read_text())
-        series_file = p.parent / 'timeseries.csv'
-        if series_file.exists():
-            data = np.genfromtxt(series_file, delimiter=',', names=True)
-            window = steady_window(data['strain'], s['params']['transient_strain'])
+        path = series_file(p.parent, 'timeseries.csv')
+        if path.exists():
+            data = np.genfromtxt(path, delimiter=',', names=True)
+            data = {k: data[k] for k in data.dtype.names}
+            start = s.get('steady_window', {}).get('transient')  # the scene chose the window from the data
+            if start:
+                window = steady_window(data['strain'], s['steady_window']['from_strain'])
+            else:
+                window, _, _ = shear_steady_window(data, s['params']['transient_strain'])
             s['mu_star'] = friction_from_stress(data['time'], data['int_sxy'], data['int_syy'], window)
+            prof_path = series_file(p.parent, 'velocity_profiles.csv')
+            if prof_path.exists() and s.get('homogeneity') is not None:  # by the current rule, from the profiles
+                prof = np.genfromtxt(prof_path, delimiter=',', names=True)
+                layers = [c for c in prof.dtype.names if c.startswith('layer')]
+                y = (np.arange(len(layers)) + 0.5) / len(layers)
+                s['homogeneity'] = homogeneity(prof['strain'], np.column_stack([prof[c] for c in layers]), y,
+                                               s['steady_window']['from_strain'])
         params_file = p.parent / 'params.json'
         s['provenance'] = json.loads(params_file.read_text()) if params_file.exists() else {}
         s['dir'] = str(p.parent)
@@ -45,40 +62,79 @@ def load_runs(root):
 load_summaries = load_runs  # the older name
 
 
-def is_steady(run, tolerance=PRESSURE_TOLERANCE):
-    """The pressure balance of the steady-state rule (module docstring)."""
+DRIFT_Z = 3.0  # a run whose window's halves differ by more (mu*, nu; common.steady.window_drift) still drifts
+DEFAULT_KAPPA = 1e4  # runs made before kappa was a parameter had this
+
+
+def kappa(run):
+    return float(run['params'].get('kappa', DEFAULT_KAPPA))
+
+
+def key(run):
+    """The point of the law a run measures: (kappa, eta)."""
+    return kappa(run), float(run['params']['eta'])
+
+
+def pressure_balanced(run, tolerance=PRESSURE_TOLERANCE):
     syy = run['mu_star'].get('syy')
     if not syy:
         return True  # a run without the stress record (synthetic data): nothing to check
     return abs(syy['mean'] - 1.0) <= max(tolerance, 3 * syy['err'])
 
 
+def drifting(run):
+    """Whether mu* or nu still drifts over the steady window (runs that recorded it). A drift counts only
+    where the quantity's block error converged over the window: in a window of a few correlation times the
+    halves' errors are underestimated and |z| means nothing (seen: |z| = 5-14 on nu in 1-2 strain units
+    at n = 200)."""
+    z = run.get('steady_window', {}).get('drift_z') or {}
+    converged = {k: run['steady'].get(k, {}).get('err_converged', False) for k in ('mu_star', 'nu')}
+    return any(abs(z[k]) > DRIFT_Z for k in ('mu_star', 'nu')
+               if converged[k] and z.get(k) is not None and np.isfinite(z[k]))
+
+
+def is_steady(run, tolerance=PRESSURE_TOLERANCE):
+    """The steady-state rule (module docstring): the pressure balance, and no drift over the window."""
+    return pressure_balanced(run, tolerance) and not drifting(run)
+
+
+def is_homogeneous(run):
+    """The run's own verdict (common.homogeneity: mean banding index below its threshold); runs that did not
+    record profiles over time count as homogeneous."""
+    h = run.get('homogeneity') or {}
+    return h.get('homogeneous') is not False
+
+
+def usable(run):
+    return is_steady(run) and is_homogeneous(run)
+
+
 def provenance_check(runs):
-    """Warnings for runs that mix code revisions, come from a modified checkout, or mix settings that the
-    law should not depend on (n, kappa, dt_fraction, gp)."""
+    """Warnings for runs that mix code (source hashes, or git revisions for runs without one), come from a
+    modified checkout, or mix settings that the law should not depend on (n, dt_fraction, gp)."""
     warnings = []
-    revisions = {r['provenance'].get('git_revision', 'unknown') for r in runs}
-    if len(revisions) > 1:
-        warnings.append(f'runs from {len(revisions)} code revisions: {sorted(revisions)}')
-    if any(rev.endswith('-dirty') for rev in revisions):
+    sources = {r['provenance'].get('source_hash') or r['provenance'].get('git_revision', 'unknown') for r in runs}
+    if len(sources) > 1:
+        warnings.append(f'runs from {len(sources)} versions of the code: {sorted(sources)}')
+    if any(src.endswith('-dirty') for src in sources):
         warnings.append('some runs come from a checkout with uncommitted changes')
-    for k in ('n', 'kappa', 'dt_fraction', 'gp'):
+    for k in ('n', 'dt_fraction', 'gp'):
         values = {r['params'].get(k) for r in runs}
         if len(values) > 1:
             warnings.append(f'runs mix {k} = {sorted(values, key=str)}')
     return warnings
 
 
-def points(runs, quantity='mu_star', steady=None):
-    """{eta: (I, value, err)} sorted by I; quantity 'mu_star' (from the mean stresses) or a steady column.
-    steady: None = every run, True/False = only the runs that pass / fail the steady-state rule."""
-    by_eta = {}
+def points(runs, quantity='mu_star', select=None):
+    """{(kappa, eta): (I, value, err)} sorted by I; quantity 'mu_star' (from the mean stresses) or a steady
+    column. select: None = every run, 'usable' = steady and homogeneous, 'rejected' = the others."""
+    by_key = {}
     for s in runs:
-        if steady is not None and is_steady(s) != steady:
+        if select is not None and usable(s) != (select == 'usable'):
             continue
         q = s['mu_star'] if quantity == 'mu_star' else s['steady'][quantity]
-        by_eta.setdefault(s['params']['eta'], []).append((s['params']['I'], q['mean'], q['err']))
-    return {eta: tuple(np.array(c) for c in zip(*sorted(rows))) for eta, rows in sorted(by_eta.items())}
+        by_key.setdefault(key(s), []).append((s['params']['I'], q['mean'], q['err']))
+    return {k: tuple(np.array(c) for c in zip(*sorted(rows))) for k, rows in sorted(by_key.items())}
 
 
 def fit_linear(x, y, err):
@@ -94,44 +150,77 @@ def fit_linear(x, y, err):
 
 
 def law_table(runs, I_max=np.inf):
-    """Per eta, from the steady runs with I <= I_max: mu_s*, b from mu*(I), and nu_max, a from
-    nu(I) = nu_max - a I."""
+    """Per (kappa, eta), from the usable runs (steady and homogeneous) with I <= I_max: mu_s*, b from
+    mu*(I), and nu_max, a from nu(I) = nu_max - a I."""
     runs = [r for r in runs if r['params']['I'] <= I_max]
-    mu, nu = points(runs, 'mu_star', steady=True), points(runs, 'nu', steady=True)
+    mu, nu = points(runs, 'mu_star', 'usable'), points(runs, 'nu', 'usable')
     table = {}
-    for eta in mu:
-        if len(mu[eta][0]) < 2:
+    for k in mu:
+        if len(mu[k][0]) < 2:
             continue
-        fm, fn = fit_linear(*mu[eta]), fit_linear(*nu[eta])
-        table[eta] = {'mu_s': fm['intercept'], 'mu_s_err': fm['intercept_err'], 'b': fm['slope'], 'b_err': fm['slope_err'],
-                      'mu_chi2_per_dof': fm['chi2_per_dof'], 'mu_p_value': fm['p_value'],
-                      'nu_max': fn['intercept'], 'nu_max_err': fn['intercept_err'], 'a': -fn['slope'], 'a_err': fn['slope_err'],
-                      'nu_chi2_per_dof': fn['chi2_per_dof'], 'points': fm['points'],
-                      'I_min': float(mu[eta][0].min()), 'I_max': float(mu[eta][0].max())}
+        fm, fn = fit_linear(*mu[k]), fit_linear(*nu[k])
+        table[k] = {'mu_s': fm['intercept'], 'mu_s_err': fm['intercept_err'], 'b': fm['slope'], 'b_err': fm['slope_err'],
+                    'mu_chi2_per_dof': fm['chi2_per_dof'], 'mu_p_value': fm['p_value'],
+                    'nu_max': fn['intercept'], 'nu_max_err': fn['intercept_err'], 'a': -fn['slope'], 'a_err': fn['slope_err'],
+                    'nu_chi2_per_dof': fn['chi2_per_dof'], 'points': fm['points'],
+                    'I_min': float(mu[k][0].min()), 'I_max': float(mu[k][0].max())}
     return table
 
 
 def format_table(table):
-    lines = [f"{'eta':>6} {'mu_s*':>16} {'b':>16} {'chi2/dof':>9} {'nu_max':>16} {'a':>14} {'pts':>4}"]
-    for eta, r in table.items():
-        lines.append(f"{eta:6g} {r['mu_s']:8.4f} ± {r['mu_s_err']:.4f} {r['b']:8.3f} ± {r['b_err']:.3f} "
+    lines = [f"{'kappa':>7} {'eta':>5} {'mu_s*':>16} {'b':>16} {'chi2/dof':>9} {'nu_max':>16} {'a':>14} {'pts':>4}"]
+    for (k, eta), r in table.items():
+        lines.append(f"{k:7g} {eta:5g} {r['mu_s']:8.4f} ± {r['mu_s_err']:.4f} {r['b']:8.3f} ± {r['b_err']:.3f} "
                      f"{r['mu_chi2_per_dof']:9.2f} {r['nu_max']:8.4f} ± {r['nu_max_err']:.4f} {r['a']:7.3f} ± {r['a_err']:.3f}"
                      f" {r['points']:4d}")
     return '\n'.join(lines)
 
 
-def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf):
-    """The table as JSON (with the runs left out and the provenance warnings) and as CSV, each atomically."""
+POINT_COLUMNS = ['eta', 'kappa', 'I', 'n', 'mu', 'mu_err', 'nu', 'nu_err', 'z', 'syy_over_P', 'strain_averaged',
+                 'steady', 'homogeneous', 'cpu_s', 'transient_strain', 'strain_reached', 'stop_reason', 'target_err',
+                 'banding_index', 'drift_mu', 'drift_nu', 'replicas', 'dir']
+
+
+def point_row(run):
+    """One run as a row of points.csv (POINT_COLUMNS)."""
+    p, st, mu = run['params'], run['steady'], run['mu_star']
+    w = run.get('steady_window', {})
+    z = w.get('drift_z') or {}
+    h = run.get('homogeneity') or {}
+    start = w.get('from_strain', p.get('transient_strain'))
+    reached = run.get('strain_reached', p.get('strain'))
+    target = max(p.get('target_error', 0), p.get('target_rel_error', 0) * abs(mu['mean']))
+    return {'eta': p['eta'], 'kappa': kappa(run), 'I': p['I'], 'n': run.get('n', p.get('n')), 'mu': mu['mean'],
+            'mu_err': mu['err'], 'nu': st['nu']['mean'], 'nu_err': st['nu']['err'], 'z': st['z']['mean'],
+            'syy_over_P': mu.get('syy', {}).get('mean', float('nan')), 'strain_averaged': reached - start,
+            'steady': int(is_steady(run)), 'homogeneous': int(is_homogeneous(run)),
+            'cpu_s': run.get('cpu_time_total_s', run.get('cpu_time_s', float('nan'))), 'transient_strain': start,
+            'strain_reached': reached, 'stop_reason': run.get('stop_reason', 'strain'), 'target_err': target,
+            'banding_index': h.get('mean_index', float('nan')), 'drift_mu': z.get('mu_star', float('nan')),
+            'drift_nu': z.get('nu', float('nan')), 'replicas': 1, 'dir': run['dir']}
+
+
+def points_table(runs):
+    return [point_row(r) for r in sorted(runs, key=lambda r: (kappa(r), r['params']['eta'], r['params']['I']))]
+
+
+def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf, points_path=None):
+    """The table as JSON (with the runs left out and the provenance warnings) and as CSV, and the per-point
+    table, each atomically."""
     if json_path:
-        doc = {'law': {str(k): v for k, v in table.items()},
+        doc = {'law': {f'kappa={k:g},eta={eta:g}': {'kappa': k, 'eta': eta, **v} for (k, eta), v in table.items()},
                'not_steady': [r['dir'] for r in runs if not is_steady(r)],
-               'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) after transient_strain',
+               'not_homogeneous': [r['dir'] for r in runs if not is_homogeneous(r)],
+               'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) and |drift z| <= {DRIFT_Z} '
+                              '(mu*, nu) over the window the data give',
                'warnings': provenance_check(runs), 'runs': len(runs), 'I_max': I_max if np.isfinite(I_max) else None}
         atomic_write_text(json_path, json.dumps(doc, indent=2) + '\n')
     if csv_path:
         cols = ['mu_s', 'mu_s_err', 'b', 'b_err', 'mu_chi2_per_dof', 'mu_p_value', 'nu_max', 'nu_max_err', 'a', 'a_err',
                 'nu_chi2_per_dof', 'points', 'I_min', 'I_max']
-        atomic_write_csv(csv_path, ['eta'] + cols, [[eta] + [r[c] for c in cols] for eta, r in table.items()])
+        atomic_write_csv(csv_path, ['kappa', 'eta'] + cols, [[k, eta] + [r[c] for c in cols] for (k, eta), r in table.items()])
+    if points_path:
+        atomic_write_csv(points_path, POINT_COLUMNS, [[row[c] for c in POINT_COLUMNS] for row in points_table(runs)])
 
 
 def main(argv=None):
@@ -139,6 +228,7 @@ def main(argv=None):
     ap.add_argument('root', help='directory with finished plane-shear runs')
     ap.add_argument('--out', help='write the law table to this JSON file')
     ap.add_argument('--csv', help='write the law table to this CSV file')
+    ap.add_argument('--points', help='write the per-point table (every run) to this CSV file')
     ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max',
                     help='fit only the runs with I <= this (the linear law bends above I ~ 0.2 in 2D)')
     args = ap.parse_args(argv)
@@ -148,11 +238,12 @@ def main(argv=None):
     for w in provenance_check(runs):
         print('warning:', w)
     for r in runs:
-        if not is_steady(r):
-            print(f"not steady, left out of the fits: {r['dir']} (<sigma_yy>/P = {r['mu_star']['syy']['mean']:.3f})")
+        if not usable(r):
+            why = ', '.join(w for w, bad in (('not steady', not is_steady(r)), ('banded', not is_homogeneous(r))) if bad)
+            print(f"{why}, left out of the fits: {r['dir']}")
     table = law_table(runs, args.I_max)
     print(format_table(table))
-    write_outputs(table, runs, args.out, args.csv, args.I_max)
+    write_outputs(table, runs, args.out, args.csv, args.I_max, args.points)
 
 
 if __name__ == '__main__':

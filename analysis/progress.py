@@ -25,10 +25,16 @@ def progress_line(results, summaries, now=None, jobs=1):
     done = [Path(s) for s in summaries if Path(s).exists()]
     walls = [json.loads(s.read_text()).get('wall_time_s') for s in done]
     walls = [w for w in walls if w]
-    left = len(summaries) - len(done)
+    failed = [(Path(s).parent, json.loads((Path(s).parent / 'failed.json').read_text())) for s in summaries
+              if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
+    left = len(summaries) - len(done) - len(failed)
     line = f'campaign {results}: {len(done)}/{len(summaries)} runs done, elapsed {(now - started) / 60:.1f} min'
+    if failed:
+        line += f', {len(failed)} failed'
     if walls and left:
         line += f', remaining ~{sum(walls) / len(walls) * left / jobs / 60:.1f} min (estimate, {jobs} at a time)'
+    for run, why in failed:
+        line += f"\n  failed: {run}: {why.get('error', '?')}"
     return line
 
 

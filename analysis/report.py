@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 
 from analysis.figures import load_incline
-from analysis.incline_profiles import stopped_at
-from analysis.law import is_steady, law_table, load_runs, provenance_check
-from yade_scripts.run_io import atomic_write_text
+from common.incline_profiles import stopped_at
+from analysis.law import law_table, load_runs, point_row, points_table, provenance_check
+from common.run_io import atomic_write_text
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
@@ -27,33 +27,37 @@ def settings(runs, keys):
 
 def shear_section(runs, I_max):
     table = law_table(runs, I_max)
-    wall = sum(r.get('wall_time_s', 0) for r in runs)
-    lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I', '',
-             f'{len(runs)} runs: {settings(runs, ["n", "kappa", "dt_fraction", "gp", "strain", "transient_strain", "seed"])}'
+    cpu = sum(point_row(r)['cpu_s'] for r in runs)
+    lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I, per stiffness κ = kn/P', '',
+             f'{len(runs)} runs: {settings(runs, ["n", "dt_fraction", "gp", "target_rel_error", "target_error", "seed"])}'
              ' (dt_fraction of the binary contact time of the two smallest disks; strains in units of γ̇ t).',
-             'Averages after `transient_strain`; errors by block averaging (Flyvbjerg–Petersen); μ* = −⟨σxy⟩/⟨σyy⟩ '
-             'from the exact time averages; a run is steady when |⟨σyy⟩/P − 1| ≤ max(0.03, 3 err). Weighted '
-             f'least-squares fits over the steady runs with I ≤ {I_max:g} (scipy `curve_fit`, absolute errors).', '',
-             '| η | μs* | b | χ²/dof | ν_max | a | points | I range |', '|---|---|---|---|---|---|---|---|']
-    for eta, r in table.items():
-        lines.append(f"| {eta:g} | {r['mu_s']:.4f} ± {r['mu_s_err']:.4f} | {r['b']:.3f} ± {r['b_err']:.3f} | "
+             'Averages over the steady window the data give (MSER on σxy, σyy, ν; at least `transient_strain`); errors by '
+             'block averaging (Flyvbjerg–Petersen); μ* = −⟨σxy⟩/⟨σyy⟩ from the exact time averages. A run is steady '
+             'when |⟨σyy⟩/P − 1| ≤ max(0.03, 3 err) and μ*, ν do not drift (halves within 3 errors); homogeneous when '
+             'its banding index (velocity profile over 1-strain windows against the imposed one) stays below 0.2. '
+             f'Weighted least-squares fits over the steady, homogeneous runs with I ≤ {I_max:g} (scipy `curve_fit`, '
+             'absolute errors).', '',
+             '| κ | η | μs* | b | χ²/dof | ν_max | a | points | I range |', '|---|---|---|---|---|---|---|---|---|']
+    for (kap, eta), r in table.items():
+        lines.append(f"| {kap:g} | {eta:g} | {r['mu_s']:.4f} ± {r['mu_s_err']:.4f} | {r['b']:.3f} ± {r['b_err']:.3f} | "
                      f"{r['mu_chi2_per_dof']:.2f} | {r['nu_max']:.4f} ± {r['nu_max_err']:.4f} | {r['a']:.3f} ± {r['a_err']:.3f} | "
                      f"{r['points']} | {r['I_min']:g}–{r['I_max']:g} |")
-    lines += ['', '| η | I | μ* | ν | z | ⟨σyy⟩/P | steady | wall (s) |', '|---|---|---|---|---|---|---|---|']
-    for r in sorted(runs, key=lambda r: (r['params']['eta'], r['params']['I'])):
-        st = r['steady']
-        syy = r['mu_star'].get('syy', {}).get('mean', float('nan'))
-        lines.append(f"| {r['params']['eta']:g} | {r['params']['I']:g} | {r['mu_star']['mean']:.4f} ± {r['mu_star']['err']:.4f} | "
-                     f"{st['nu']['mean']:.4f} ± {st['nu']['err']:.4f} | {st['z']['mean']:.2f} | {syy:.3f} | "
-                     f"{'yes' if is_steady(r) else 'no'} | {r.get('wall_time_s', 0):.0f} |")
+    lines += ['', '| κ | η | I | μ* | ν | z | ⟨σyy⟩/P | averaged (strain) | stop | steady | banding | CPU (h) |',
+              '|---|---|---|---|---|---|---|---|---|---|---|---|']
+    for row in points_table(runs):
+        lines.append(f"| {row['kappa']:g} | {row['eta']:g} | {row['I']:g} | {row['mu']:.4f} ± {row['mu_err']:.4f} | "
+                     f"{row['nu']:.4f} ± {row['nu_err']:.4f} | {row['z']:.2f} | {row['syy_over_P']:.3f} | "
+                     f"{row['transient_strain']:.1f}–{row['strain_reached']:.1f} | {row['stop_reason']} | "
+                     f"{'yes' if row['steady'] else 'no'} | {row['banding_index']:.2f}{'' if row['homogeneous'] else ' (banded)'} | "
+                     f"{row['cpu_s'] / 3600:.2f} |")
     warnings = provenance_check(runs)
     if warnings:
         lines += [''] + [f'- warning: {w}' for w in warnings]
-    return lines, wall
+    return lines, cpu
 
 
 def stopping_angle(summary):
-    """The ramp's stopping angle by the current rule (analysis.incline_profiles.StopRule), recomputed from the
+    """The ramp's stopping angle by the current rule (common.incline_profiles.StopRule), recomputed from the
     saved time series so that runs made under an older rule are read alike."""
     if summary['params']['protocol'] != 'ramp' or summary['regime'] != 'stopped' or summary.get('flowed') is False:
         return None
@@ -104,8 +108,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)
     fig_dir = Path(results) / 'figures'
     lines = [f'# Campaign report: {results}', '',
-             f'Compute: {shear_wall / 3600:.2f} h for {len(runs)} plane-shear runs, {incline_wall / 3600:.2f} h for '
-             f'{len(incline)} incline runs (wall time of each run, one core each; sum {(shear_wall + incline_wall) / 3600:.2f} h).', '']
+             f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
+             f'{incline_wall / 3600:.2f} h (wall, one core each) for {len(incline)} incline runs.', '']
     lines += shear_lines + [''] + incline_lines + ['', '## Figures', '']
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():

@@ -10,7 +10,7 @@ import math
 import random
 from pathlib import Path
 
-from yade_scripts.run_io import atomic_write_text
+from common.run_io import atomic_write_text
 
 SPACING = 1.0  # solid fraction 0.80 on the lattice, near the steady value at I = 0.05
 KN = 1e4        # kn / P with P = 1

@@ -15,7 +15,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
-from yade_scripts.run_io import atomic_write_csv, atomic_write_text  # noqa: E402
+from common.run_io import atomic_write_csv, atomic_write_text  # noqa: E402
 
 BASE = {'I': 0.1, 'n': 200, 'strain': 3, 'transient_strain': 1}
 SWEEPS = {

@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
 from analysis.accuracy_cost import mu_from_strains, series  # noqa: E402
-from yade_scripts.run_io import atomic_write_text  # noqa: E402
+from common.run_io import atomic_write_text  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
 COLD_TRANSIENT = 4  # strain units: the campaign's cohesive transient from a fresh packing
 WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the fact: 'mu_from_strain')

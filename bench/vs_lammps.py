@@ -20,7 +20,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
-from yade_scripts.run_io import atomic_write_csv  # noqa: E402
+from common.run_io import atomic_write_csv  # noqa: E402
 VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flows' / 'bench-venv'))
 
 

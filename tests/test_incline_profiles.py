@@ -1,7 +1,7 @@
 """The incline profile analysis on synthetic profiles with known answers."""
 import numpy as np
 
-from analysis.incline_profiles import bagnold_exponent, bulk_mask, plug_thickness, regime
+from common.incline_profiles import bagnold_exponent, bulk_mask, plug_thickness, regime
 
 Y = np.arange(30) + 0.5  # layer middles, surface at 25
 SURFACE = 25.0
@@ -34,7 +34,7 @@ def test_regime_from_the_mean_acceleration():
 
 
 def test_stop_rule_counts_a_slow_creep_after_arrest_as_stopped():
-    from analysis.incline_profiles import STOP_RECORDS, stopped_at
+    from common.incline_profiles import STOP_RECORDS, stopped_at
     t = np.arange(400) * 0.5
     u = np.where(t < 100, 5.0, 5.0 * np.exp(-(t - 100)))  # arrest at t = 100 ...
     u = np.maximum(u, 0.02 * np.exp(-(t - 100) / 200))    # ... then a creep at 0.4 % of the flow, decaying slowly

@@ -20,12 +20,15 @@ def test_linear_law_with_noise_recovers_mu_s_and_b_within_error_bars():
     assert 0.1 < f['chi2_per_dof'] < 4
 
 
-def test_law_table_groups_runs_by_eta():
+def test_law_table_groups_runs_by_kappa_and_eta():
     runs = []
     for eta, (mu_s, b) in {0: (0.25, 1.0), 50: (0.8, 3.0)}.items():
         for I in (0.05, 0.1, 0.2):
             runs.append({'params': {'eta': eta, 'I': I},
                          'mu_star': {'mean': mu_s + b * I, 'err': 0.01},
                          'steady': {'nu': {'mean': 0.8 - 0.3 * I, 'err': 0.001}}})
+    runs.append({'params': {'eta': 50, 'I': 0.1, 'kappa': 1e5}, 'mu_star': {'mean': 0.6, 'err': 0.01},
+                 'steady': {'nu': {'mean': 0.7, 'err': 0.001}}})  # another stiffness: not in the 1e4 fit
     t = law_table(runs)
-    assert abs(t[0]['mu_s'] - 0.25) < 1e-9 and abs(t[50]['b'] - 3.0) < 1e-9 and abs(t[0]['a'] - 0.3) < 1e-9
+    assert set(t) == {(1e4, 0), (1e4, 50)}  # a single point at 1e5 is not a fit
+    assert abs(t[1e4, 0]['mu_s'] - 0.25) < 1e-9 and abs(t[1e4, 50]['b'] - 3.0) < 1e-9 and abs(t[1e4, 0]['a'] - 0.3) < 1e-9

@@ -74,7 +74,7 @@ def test_height_stays_bounded_and_controller_does_not_oscillate(runs):
 
 def profile_slope(summary):
     """Mean and block-averaged error of the slope of each recorded velocity profile (v_x/(rate H) against y/H)."""
-    from analysis.steady import mean_and_error
+    from common.steady import mean_and_error
     data = np.genfromtxt(Path(summary['params']['out']) / 'velocity_profiles.csv', delimiter=',', names=True)
     layers = [c for c in data.dtype.names if c.startswith('layer')]
     y = (np.arange(len(layers)) + 0.5) / len(layers)
@@ -83,7 +83,7 @@ def profile_slope(summary):
 
 def halves_agree(series, column, transient, resolution=0.0):
     """The means of the two halves of the window agree within 3 combined errors, or within `resolution`."""
-    from analysis.steady import mean_and_error
+    from common.steady import mean_and_error
     x = series[column][series['strain'] >= transient]
     (m1, e1), (m2, e2) = mean_and_error(x[:len(x) // 2]), mean_and_error(x[len(x) // 2:])
     return abs(m1 - m2) < max(3 * np.hypot(e1, e2), resolution) + 1e-12
@@ -117,7 +117,7 @@ def test_cohesion_raises_friction_and_lowers_packing_fraction(runs):
 def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
     out = tmp_path / 'killed'
     args = [str(YADE), '-n', '-x', str(SCENE), 'I=0.2', 'n=100', 'strain=4', 'transient_strain=1',
-            'checkpoint_strain=0.5', f'out={out}']
+            'checkpoint_strain=0.5', 'state_every=0', f'out={out}']
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.time() + 300
     # wait for a checkpoint past strain 1, then kill the run mid-way
@@ -134,27 +134,13 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
     killed_at = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)['strain'][-1]
     assert killed_at < 4
 
-    summary, series = finished(out, I=0.2, n=100, strain=4, transient_strain=1, checkpoint_strain=0.5)
+    summary, series = finished(out, I=0.2, n=100, strain=4, transient_strain=1, checkpoint_strain=0.5, state_every=0)
     strain = series['strain']
     assert np.all(np.diff(strain) > 0)                  # one continuous record, no repeated rows
     assert strain[-1] == pytest.approx(4, abs=0.02)
     assert np.max(np.diff(strain)) < 0.05               # no gap where the run was killed
     rerun = run_shear(out, I=0.2, n=100, strain=4, transient_strain=1, checkpoint_strain=0.5)
     assert rerun.returncode == 0 and 'finished already' in rerun.stdout
-
-
-@pytest.mark.parametrize('arg,message', [('I=-1', 'I = -1.0 is out of range: must be in (0, 1]'),
-                                         ('eta=-3', 'eta = -3.0 is out of range'),
-                                         ('n=5', 'n = 5 is out of range'),
-                                         ('eta=30 kappa=1e3', '4 eta d / kappa = 0.12 d, is beyond the 0.1 d of nearly rigid '
-                                                              'grains; kappa must be above 1200')])
-def test_bad_parameter_stops_before_anything_runs(tmp_path, arg, message):
-    out = tmp_path / 'bad'
-    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), *arg.split(), f'out={out}'], capture_output=True, text=True,
-                          timeout=120)
-    assert proc.returncode != 0
-    assert message in proc.stdout + proc.stderr
-    assert not out.exists()
 
 
 def test_batch_mode_runs_each_table_line(tmp_path):

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from analysis.steady import mean_and_error, steady_window
+from common.steady import mean_and_error, steady_window
 
 
 def ar1(n, phi, sigma, rng):
@@ -46,7 +46,7 @@ def test_steady_window_discards_transient_by_strain():
 
 
 def test_blocking_reports_unconverged_error_for_too_short_window():
-    from analysis.steady import error_converged
+    from common.steady import error_converged
     rng = np.random.default_rng(11)
     assert error_converged(ar1(2 ** 15, 0.5, 1.0, rng))          # correlation time ~3 records
     assert not error_converged(ar1(256, 0.995, 1.0, rng))        # ~400 records: window too short
@@ -57,7 +57,7 @@ def test_adaptive_stop_happens_once_the_error_reaches_the_target_and_the_estimat
     time ~20 records (integrated: 39). Stopping at the first record where target_reached says so: mu* is within 2 targets
     of 0.3 in >= 90 % of runs, and no run stops before the theoretical error of its window is below
     1.5 targets."""
-    from analysis.steady import target_reached
+    from common.steady import target_reached
     rng = np.random.default_rng(11)
     from scipy.signal import lfilter
     phi, sigma, target = 0.95, 0.02, 0.005
@@ -85,3 +85,72 @@ def test_adaptive_stop_happens_once_the_error_reaches_the_target_and_the_estimat
     assert too_early == 0
     # and not wastefully late: the theoretical window for the target is 6400 records
     assert np.median(stops) < 2 * 6400
+
+
+def test_mser_finds_the_end_of_an_exponential_transient_and_keeps_a_stationary_series():
+    """A decay exp(-i/tau) of 5 noise amplitudes on AR(1) noise: MSER cuts within a few tau of where the
+    bias falls below the noise of the mean; a stationary series loses under 10 % of its records (median)."""
+    from common.steady import mser_truncation
+    rng = np.random.default_rng(5)
+    cuts, stationary = [], []
+    for _ in range(40):
+        x = ar1(20000, 0.9, 1.0, rng)
+        sd = 1 / np.sqrt(1 - 0.9 ** 2)
+        tau = 1000
+        cuts.append(mser_truncation(x + 5 * sd * np.exp(-np.arange(len(x)) / tau)))
+        stationary.append(mser_truncation(x))
+    # bias at the cut, in noise amplitudes: the cut is neither too early (bias left) nor far too late
+    assert 1 * 1000 < np.median(cuts) < 6 * 1000, np.median(cuts)
+    assert np.median(stationary) < 0.1 * 20000, np.median(stationary)
+
+
+def test_transient_end_is_the_latest_signal_and_at_least_the_minimum():
+    from common.steady import transient_end
+    rng = np.random.default_rng(2)
+    strain = np.arange(10000) * 0.01
+    flat = rng.normal(0, 1, 10000)
+    slow = rng.normal(0, 1, 10000) + 10 * np.exp(-strain / 5)  # nu dilating over ~5 strain units
+    start, each = transient_end(strain, {'flat': flat, 'slow': slow}, min_strain=1.0)
+    assert each['slow'] > 10 and start == each['slow'] and start >= 1.0
+    start, _ = transient_end(strain, {'flat': flat}, min_strain=3.0)
+    assert start >= 3.0
+
+
+def test_drift_flags_a_trend_and_not_stationary_noise():
+    from common.steady import drift
+    rng = np.random.default_rng(4)
+    z = [drift(ar1(8192, 0.8, 1.0, rng)) for _ in range(100)]
+    assert np.mean(np.abs(z) > 3) < 0.05  # false alarms, at most a few per cent
+    trend = ar1(8192, 0.8, 1.0, rng) + np.linspace(0, 2, 8192)  # 2 noise sd of trend over the window
+    assert drift(trend) > 3
+
+
+def test_relative_target_stops_later_for_a_tighter_target_and_never_inside_the_transient():
+    """The plane-shear stop over the data's window: a transient in sigma_yy (the dilation of a cohesive
+    sample) is cut off, down to the order of the error of the mean, and a 1 % target takes about 4 times the
+    records of 2 %."""
+    from common.steady import shear_target_reached
+    from scipy.signal import lfilter
+    rng = np.random.default_rng(8)
+    n = 60000
+    strain = np.arange(n + 1) * 0.01
+    a, b, c = (lfilter([1.0], [1.0, -0.9], rng.normal(0, sd, n + 1)) for sd in (0.03, 0.1, 0.03))
+    syy = 1 + a + 0.5 * np.exp(-strain / 3)
+    sxy = -(1.0 * syy + b)  # mu* = 1
+    t = strain / 0.1
+    series = {'strain': strain, 'time': t, 'nu': 0.6 + c,
+              'int_syy': np.concatenate([[0], np.cumsum(syy[1:] * np.diff(t))]),
+              'int_sxy': np.concatenate([[0], np.cumsum(sxy[1:] * np.diff(t))])}
+    stops = {}
+    for rel in (0.02, 0.01):
+        for end in range(500, n + 1, 100):
+            ok, f, start = shear_target_reached({k: v[:end + 1] for k, v in series.items()}, 1.0, 0.0, rel)
+            if ok:
+                stops[rel] = end
+                break
+        # what is left of the transient in the window's mean sigma_yy is of the order of that mean's error:
+        # MSER trades bias for variance (measured here: 1.7 errors at the 2 % stop)
+        left = np.mean(0.5 * np.exp(-strain[(strain >= start) & (strain <= strain[end])] / 3))
+        assert ok and left < 2 * f['syy']['err'], (rel, start, left, f['syy']['err'])
+        assert abs(f['mean'] - 1.0) < 3 * rel
+    assert 2.5 < stops[0.01] / stops[0.02] < 6, stops

@@ -18,16 +18,17 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat
 
-from analysis.incline_profiles import FLOW_VELOCITY, StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
+from common.incline_profiles import FLOW_VELOCITY, StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
 from contact_engines import cohesive_engines, collision_time
 from disks import disk
 from incline_params import PARAMETERS, check, run_name
 from incline_recorder import COLUMNS, InclineRecorder, layer_stress_engine
 from packing import polydisperse_radii, random_loose_packing
-from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance
+from common.run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance
+from run_failure import UnstableRun, failed, guarded_run
 from scene_params import read_params
 
-p = read_params(PARAMETERS, check)
+p = read_params(PARAMETERS, check, 'incline')
 wall_start = time.time()
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'incline' / run_name(p)
 out.mkdir(parents=True, exist_ok=True)
@@ -134,7 +135,7 @@ def close_ramp_window(theta_to):
 ramp_columns = []
 averaging = False
 while O.time < p['duration']:
-    O.run(record_steps, True)
+    guarded_run(out, record_steps)
     if O.time >= p['transient']:
         if not averaging:  # the window starts here: stress integrals and momenta are taken from now
             recorder.reset_sums()
@@ -151,9 +152,12 @@ while O.time < p['duration']:
             if p['ramp_rate'] < 0 and len(ramp_windows) >= 2 and all(w['bulk_unsteadiness'] > ACCELERATING for w in ramp_windows[-2:]):
                 accelerating_angle = ramp_windows[-2]['theta_from']
                 break
-    recorder.record(theta)
+    try:
+        recorder.record(theta)
+    except UnstableRun as err:
+        failed(out, err)
     row = recorder.rows[-1]
-    if stop_rule.update(row[0], row[3], row[4]) and O.time > 20.0:  # the rule: analysis.incline_profiles.StopRule
+    if stop_rule.update(row[0], row[3], row[4]) and O.time > 20.0:  # the rule: common.incline_profiles.StopRule
         stopping_angle = theta
         break
     if p['protocol'] == 'ramp' and not 0 < theta < 89:

@@ -8,6 +8,8 @@ import numpy as np
 from yade import O
 from yade.wrapper import LayerStressIntegrator
 
+from run_failure import UnstableRun
+
 COLUMNS = ['time', 'iter', 'theta', 'mean_velocity', 'kinetic_per_grain', 'max_overlap', 'top']
 SUM_KEYS = ['disk_area', 'mass', 'mass_above_in_layer', 'momentum_x']
 STRESS_KEYS = ['sxx', 'syy', 'sxy']
@@ -89,9 +91,10 @@ class InclineRecorder:
         overlap = max((i.geom.penetrationDepth for i in O.interactions if i.isReal), default=0.0)
         top = max(b.state.pos[1] for b in flowing) - self.base_top
         self.rows.append([O.time, O.iter, theta, u, kin, overlap, top])
-        if not all(math.isfinite(x) for x in (u, kin, overlap)) or overlap > 0.1:
-            raise RuntimeError(f'unstable incline run at t = {O.time:.1f}: overlap {overlap:.3g} d or non-finite '
-                               'velocities; raise kappa or lower dt_fraction')
+        if not all(math.isfinite(x) for x in (u, kin, overlap)):
+            raise UnstableRun(f't = {O.time:.1f}', 'velocities or overlaps are not finite', 'lower dt_fraction')
+        if overlap > 0.1:
+            raise UnstableRun(f't = {O.time:.1f}', f'overlap {overlap:.3g} d exceeds 0.1 d', 'raise kappa or lower dt_fraction')
 
     def accumulate(self):
         """Add one snapshot to the layer sums (called in the averaging window)."""

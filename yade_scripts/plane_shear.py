@@ -18,22 +18,31 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
-from analysis.steady import friction_from_stress, steady_window, summarize, target_reached
+from common.homogeneity import homogeneity
+from common.steady import friction_from_stress, shear_steady_window, shear_target_reached, summarize, window_drift
 from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
-from scene_params import read_params
-from run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance, read_csv
-from shear_params import PARAMETERS, check, run_name
+from resume import check_same_run, load_checkpoint
+from scene_params import BadInput, read_params, refuse
+from common.run_io import REPO, CsvLog, atomic_save_state, atomic_write_json, previous_state, provenance, read_csv
+from shear_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name
+from run_failure import UnstableRun, failed, guarded_run
 from shear_recorder import COLUMNS, ShearRecorder
 
 # --- parameters: command line key=value, or a yade-batch table line --------------------------------
-p = read_params(PARAMETERS, check)
+p = read_params(PARAMETERS, check, 'plane shear')
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
 out.mkdir(parents=True, exist_ok=True)
 state_file, series_file, summary_file = out / 'state.yade.gz', out / 'timeseries.csv', out / 'summary.json'
-profile_file = out / 'velocity_profiles.csv'  # v_x/(gamma_dot H) in layers of y/H, per record in the steady window
+profile_file = out / 'velocity_profiles.csv'  # v_x/(gamma_dot H) in layers of y/H, per record of the shear
+cost_file = out / 'cost.json'  # CPU seconds and steps of the run so far, over every session
 LAYERS = 8
+if (out / 'params.json').exists() or (out / 'state.yade.gz').exists():  # another run's directory?
+    try:
+        check_same_run(out, p, 'plane shear', RESUME_MAY_DIFFER, 'I')
+    except BadInput as err:
+        refuse(str(err))
 if summary_file.exists():
     print(f'{out}: finished already ({summary_file.name} exists)')
     sys.exit(0)
@@ -48,12 +57,28 @@ def controller():
     return next(e for e in O.engines if isinstance(e, PlaneShearController))
 
 
-def checkpoint(recorder):
-    """Time series and state together, each atomically: a resumed run restarts from here."""
-    atomic_write_csv(series_file, COLUMNS, recorder.rows)
-    atomic_write_csv(profile_file, ['strain'] + [f'layer{j}' for j in range(LAYERS)],
-                     [[strain] + v for strain, (_, v) in recorder.profiles])
-    atomic_save_state(state_file)
+cpu_before = json.loads(cost_file.read_text())['cpu_s'] if cost_file.exists() else 0.0  # earlier sessions
+
+
+logs, last_state = {}, [0.0]  # a state costs ~0.1 s: at high I, several checkpoints; saved every state_every s
+
+
+def profile_rows(recorder):
+    return [[strain] + v for strain, (_, v) in recorder.profiles]
+
+
+def checkpoint(recorder, force_state=False):
+    """The new records appended to the series (flushed), and every state_every seconds the state, atomically:
+    a resumed run restarts from the last state and drops the records after it."""
+    if not logs:  # this session's first checkpoint: the files are rewritten with what the run keeps
+        logs['series'] = CsvLog(series_file, COLUMNS, recorder.rows)
+        logs['profiles'] = CsvLog(profile_file, ['strain'] + [f'layer{j}' for j in range(LAYERS)], profile_rows(recorder))
+    logs['series'].append(recorder.rows)
+    logs['profiles'].append(profile_rows(recorder))
+    if force_state or time.time() - last_state[0] >= p['state_every']:
+        atomic_save_state(state_file)
+        atomic_write_json(cost_file, {'cpu_s': cpu_before + time.process_time(), 'steps': O.iter})
+        last_state[0] = time.time()
 
 
 def load_state(path):
@@ -88,24 +113,56 @@ def start_shear(ctrl, rate, added_rate):
         b.state.vel = b.state.vel + Vector3(added_rate * b.state.pos[1], 0, 0)
     ctrl.strain = 0.0
     O.tags['phase'] = 'shear'
+    O.tags['shear_start_iter'] = str(O.iter)
     record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
     O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
                                   O.engines[-1]]
 
 
-if state_file.exists():  # --- continue an unfinished run ------------------------------------------
-    load_state(state_file)
-    rows = []
-    if series_file.exists():
-        data = read_csv(series_file)
-        rows = [list(r) for r in zip(*(data[c] for c in COLUMNS)) if r[COLUMNS.index('iter')] <= O.iter]
+def series_reaches_state():
+    """True when the saved series and profiles run up to the loaded state (within a record), else why not."""
+    period = next((e.iterPeriod for e in O.engines if e.label == 'recording'), None)
+    start = int(O.tags['shear_start_iter']) if 'shear_start_iter' in O.tags.keys() else 0
+    if period is None or O.iter - start < period:
+        return True  # saved before the first record
+    last = max((r[COLUMNS.index('iter')] for r in kept_rows() if r[COLUMNS.index('iter')] <= O.iter), default=None)
+    if last is None or last < O.iter - period:
+        return (f"{series_file.name} ends at step {last if last is not None else 'none'}, the state is at step {O.iter}: "
+                'records are missing')
+    strain_step = p['record_strain'] * 1.5
+    profiles = [s for s in read_or_empty(profile_file).get('strain', []) if s <= controller().strain]
+    if not profiles or profiles[-1] < controller().strain - strain_step:
+        return (f"{profile_file.name} ends at strain {profiles[-1] if profiles else 'none'}, the state is at strain "
+                f'{controller().strain:.3f}: records are missing')
+    return True
+
+
+def read_or_empty(path):
+    try:
+        return read_csv(path)
+    except (OSError, ValueError, StopIteration):  # missing, unreadable, or without its header
+        return {}
+
+
+def kept_rows():
+    data = read_or_empty(series_file)
+    if list(data) != COLUMNS:
+        return []
+    return [list(r) for r in zip(*(data[c] for c in COLUMNS))]
+
+
+if state_file.exists() or previous_state(state_file).exists():  # --- continue an unfinished run ----------
+    try:
+        load_checkpoint(out, 'plane shear', load_state, series_reaches_state)
+    except BadInput as err:
+        refuse(str(err))
+    rows = [r for r in kept_rows() if r[COLUMNS.index('iter')] <= O.iter]
     disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
-    recorder = ShearRecorder(controller(), disk_area, rows=rows, profile_from_strain=p['transient_strain'], layers=LAYERS)
-    if profile_file.exists():
-        prof = read_csv(profile_file)
-        heights = [(j + 0.5) / LAYERS for j in range(LAYERS)]
-        recorder.profiles = [(s, (heights, list(v))) for s, *v in zip(prof['strain'], *(prof[f'layer{j}'] for j in range(LAYERS)))
-                             if s <= controller().strain]
+    recorder = ShearRecorder(controller(), disk_area, rows=rows, profile_from_strain=0, layers=LAYERS)
+    prof = read_or_empty(profile_file) or {'strain': []}
+    heights = [(j + 0.5) / LAYERS for j in range(LAYERS)]
+    recorder.profiles = [(s, (heights, list(v))) for s, *v in zip(prof['strain'], *(prof.get(f'layer{j}', []) for j in range(LAYERS)))
+                         if s <= controller().strain]
     print(f'{out}: continuing from strain {controller().strain:.3f}')
 elif p['start_from']:  # --- a warm start from another run's state: new eta and shear rate, then on ---
     source = json.loads((Path(p['start_from']) / 'params.json').read_text())  # checked by shear_params.check
@@ -116,8 +173,8 @@ elif p['start_from']:  # --- a warm start from another run's state: new eta and 
     rate = p['I'] * math.sqrt(P / m)
     start_shear(ctrl, rate, added_rate=rate - ctrl.shearRate)
     disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
-    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
-    checkpoint(recorder)
+    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=0, layers=LAYERS)
+    checkpoint(recorder, force_state=True)
     print(f"{out}: warm start from {p['start_from']} (I = {source['I']:g}, eta = {source['eta']:g})")
 else:  # --- a new run: disks, isotropic compression without cohesion, cohesion on, shear -------------
     atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
@@ -141,8 +198,10 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     t_unit = math.sqrt(m / P)
     settled = 0
     for _ in range(2000):
-        O.run(max(1, int(0.5 * t_unit / O.dt)), True)
+        guarded_run(out, max(1, int(0.5 * t_unit / O.dt)))
         s = ctrl.stress
+        if not all(math.isfinite(s[k, k]) for k in (0, 1)):
+            failed(out, UnstableRun(f't = {O.time:.1f} of the compression', 'stress is not finite', 'lower dt_fraction'))
         ok = abs(s[0, 0] / P - 1) < 0.01 and abs(s[1, 1] / P - 1) < 0.01 and ctrl.kineticStress.trace() < 1e-2 * P
         settled = settled + 1 if ok else 0
         if settled == 2:
@@ -153,25 +212,35 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
 
     set_cohesion(p['eta'] * P * d)
     start_shear(ctrl, p['I'] * math.sqrt(P / m), added_rate=p['I'] * math.sqrt(P / m))
-    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=p['transient_strain'], layers=LAYERS)
-    checkpoint(recorder)
+    recorder = ShearRecorder(ctrl, disk_area, profile_from_strain=0, layers=LAYERS)
+    checkpoint(recorder, force_state=True)
 
-# --- run to the target strain, checkpointing ------------------------------------------------------------
+# --- run to the target strain (or the target error, or the step cap), checkpointing -----------------------
 ctrl = controller()
 rate = ctrl.shearRate
+shear_start = int(O.tags['shear_start_iter']) if 'shear_start_iter' in O.tags.keys() else 0  # older states: 0
 steps_start, wall_shear, cpu_shear = O.iter, time.time(), time.process_time()
+stop_reason = 'strain'
 while ctrl.strain < p['strain'] - 1e-12:
+    if p['max_steps'] and O.iter - shear_start >= p['max_steps']:
+        stop_reason = 'max_steps'
+        break
     chunk = min(p['checkpoint_strain'], p['strain'] - ctrl.strain)
-    O.run(max(1, int(math.ceil(chunk / (rate * O.dt)))), True)
+    steps = max(1, int(math.ceil(chunk / (rate * O.dt))))
+    if p['max_steps']:
+        steps = min(steps, shear_start + p['max_steps'] - O.iter)
+    guarded_run(out, steps)
     checkpoint(recorder)
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
-    if p['target_error'] > 0:  # adaptive run length: stop once mu* is known well enough (rule: analysis.steady)
-        cols = {c: np.array([r[COLUMNS.index(c)] for r in recorder.rows]) for c in ('strain', 'time', 'int_sxy', 'int_syy')}
-        reached, f = target_reached(cols['time'], cols['int_sxy'], cols['int_syy'],
-                                    steady_window(cols['strain'], p['transient_strain']), p['target_error'])
+    if p['target_error'] > 0 or p['target_rel_error'] > 0:  # adaptive run length (rule: common.steady)
+        cols = {c: np.array([r[COLUMNS.index(c)] for r in recorder.rows]) for c in ('strain', 'time', 'int_sxy', 'int_syy', 'nu')}
+        reached, f, start = shear_target_reached(cols, p['transient_strain'], p['target_error'], p['target_rel_error'])
         if reached:
-            print(f"target reached at strain {ctrl.strain:.2f}: mu* = {f['mean']:.4f} +- {f['err']:.4f}", flush=True)
+            print(f"target reached at strain {ctrl.strain:.2f} (averaged from {start:.2f}): "
+                  f"mu* = {f['mean']:.4f} +- {f['err']:.4f}", flush=True)
+            stop_reason = 'target'
             break
+checkpoint(recorder, force_state=True)  # the end state: to inspect, or to warm-start another run from
 
 def profile_summary(profiles):
     """Mean normalised profile v_x/(gamma_dot H) against y/H and its fitted slope (1 = the imposed rate)."""
@@ -195,33 +264,48 @@ def time_mean_stress(series, window):
 
 # --- steady-state summary, written last -------------------------------------------------------------
 series = {c: np.array([r[k] for r in recorder.rows]) for k, c in enumerate(COLUMNS)}
-window = steady_window(series['strain'], p['transient_strain'])
+window, transient, transients = shear_steady_window(series, p['transient_strain'])
 steps_shear = O.iter - steps_start
 wall = time.time() - wall_shear
+mu_star = friction_from_stress(series['time'], series['int_sxy'], series['int_syy'], window)
+profile_strain = np.array([s for s, _ in recorder.profiles])
+profile_values = np.array([v for _, (_, v) in recorder.profiles])
+heights = [(j + 0.5) / LAYERS for j in range(LAYERS)]
+cpu_total = cpu_before + time.process_time()
 summary = {
     'params': p,
     'steady': summarize(series, window, ['mu_star', 'nu', 'sxx', 'syy', 'sxy', 'syx', 'I_measured', 'z',
                                          'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'H',
                                          'kinetic_energy', 'mean_overlap', 'max_overlap']),
-    'steady_window': {'from_strain': p['transient_strain'], 'records': int(len(window)),
+    'steady_window': {'from_strain': transient, 'records': int(len(window)),
+                      'transient': {'rule': 'MSER on 10-record means of sigma_xy, sigma_yy (interval means) and nu, '
+                                            'the latest of the three, at least transient_strain',
+                                    'min_strain': p['transient_strain'], 'per_signal': transients},
+                      # second half against first half of the window, in combined block errors (|z| > 3: a drift)
+                      'drift_z': window_drift(series, window, mu_star['mean']),
                       'error': 'block averaging (Flyvbjerg-Petersen), largest level with >= 16 blocks'},
-    'strain_reached': ctrl.strain, 'stopped_at_target': bool(p['target_error'] > 0 and ctrl.strain < p['strain'] - 1e-9),
-    'n': len(O.bodies), 'dt': O.dt, 'steps': O.iter, 'wall_time_s': time.time() - wall_start,
+    'strain_reached': ctrl.strain, 'stop_reason': stop_reason, 'stopped_at_target': stop_reason == 'target',
+    'n': len(O.bodies), 'dt': O.dt, 'steps': O.iter, 'shear_steps': O.iter - shear_start, 'wall_time_s': time.time() - wall_start,
     # CPU time of this process, all threads (a resumed run counts its last session only); of which shearing:
     'cpu_time_s': time.process_time(), 'cpu_time_shear_s': time.process_time() - cpu_shear,
+    # every session's CPU time up to its last checkpoint, and this one's to the end: the run's cost
+    'cpu_time_total_s': cpu_total,
     'shear_steps_this_session': steps_shear,
     'steps_per_s': steps_shear / wall if wall > 0 else float('nan'),
     'disk_steps_per_s': len(O.bodies) * steps_shear / wall if wall > 0 else float('nan'),
     'threads': O.numThreads,
-    'velocity_profile': profile_summary(recorder.profiles),
+    'velocity_profile': profile_summary(recorder.profiles[np.searchsorted(profile_strain, transient):]),
+    'homogeneity': homogeneity(profile_strain, profile_values, heights, transient) if len(profile_strain) else None,
     'stress_time_mean': time_mean_stress(series, window),
     # the law's mu*: ratio of the time-averaged stresses (the mean of the instantaneous ratio is biased,
     # and blows up with cohesion, where sigma_yy can come close to zero)
-    'mu_star': friction_from_stress(series['time'], series['int_sxy'], series['int_syy'], window),
+    'mu_star': mu_star,
 }
 # I from the mean pressure (the instantaneous sigma_yy of a cohesive sample can reach zero)
 if summary['stress_time_mean']:
     summary['I_from_mean_stress'] = rate * math.sqrt(m / summary['stress_time_mean']['syy'])
+atomic_write_json(cost_file, {'cpu_s': cpu_total, 'steps': O.iter})
 atomic_write_json(summary_file, summary)
 mu = summary['mu_star']
-print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}")
+print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}, "
+      f"averaged from strain {transient:.2f} to {ctrl.strain:.2f} ({stop_reason})")

@@ -21,10 +21,15 @@ PARAMETERS = {
     'verlet': (0.1, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (collider sweep distance, in units of the smallest radius)'),
     'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
     'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
-    'transient_strain': (2.0, lambda v: v >= 0, '>= 0'),
+    'transient_strain': (2.0, lambda v: v >= 0, '>= 0 (the least strain discarded; the data may ask for more)'),
     'target_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_error; 0 = run to strain)'),
+    'target_rel_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_rel_error |mu*|, '
+                         'or to target_error if larger; 0 = not relative)'),
+    'max_steps': (0, lambda v: v >= 0 and v == int(v), 'an integer >= 0 (time steps of shear at most; 0 = no cap)'),
     'record_strain': (0.01, lambda v: 0 < v <= 1, 'in (0, 1] (strain between records)'),
-    'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0'),
+    'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0 (strain between appends to the series and stop-rule checks)'),
+    'state_every': (60.0, lambda v: 0 <= v <= 1e5, 'in [0, 1e5] wall seconds between saved states (at a checkpoint; '
+                    '0 = at every checkpoint)'),
     'aspect': (1.0, lambda v: 0.1 <= v <= 10, 'in [0.1, 10] (L/H)'),
     'start_from': ('', lambda v: isinstance(v, str), 'a run directory ("" = a fresh packing): warm start from its state'),
     'engines': ('lean', lambda v: v in ('lean', 'stock'), "'lean' (the plugin's 2D contact loop and integrator) or 'stock' (YADE's)"),
@@ -42,12 +47,16 @@ def check(params):
         raise ValueError(f"plane shear: kappa = {full['kappa']:g} with eta = {full['eta']:g}: the force-free overlap of a "
                          f"cohesive contact, 4 eta d / kappa = {4 * full['eta'] / full['kappa']:.3g} d, is beyond the "
                          f"{MAX_OVERLAP} d of nearly rigid grains; kappa must be above {4 * full['eta'] / MAX_OVERLAP:g}")
-    for k in ('n', 'seed'):
+    for k in ('n', 'seed', 'max_steps'):
         full[k] = int(full[k])
     if full['start_from']:
         check_warm_start(full)
     return full
 
+
+# what a continued run may change: how long it runs and when it stops (not the physics, the records or the seed)
+RESUME_MAY_DIFFER = ('strain', 'target_error', 'target_rel_error', 'max_steps', 'checkpoint_strain', 'state_every',
+                     'transient_strain', 'engines', 'out')
 
 # settings a warm start must share with the run it starts from (I and eta may differ)
 WARM_START_SHARED = ('n', 'kappa', 'e', 'mu', 'kt_over_kn', 'gp', 'dt_fraction', 'aspect', 'verlet')

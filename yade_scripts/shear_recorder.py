@@ -3,6 +3,7 @@ import math
 
 from yade import O
 
+from run_failure import UnstableRun
 from shear_params import MAX_OVERLAP
 
 COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_star', 'I_measured', 'nu', 'z',
@@ -10,8 +11,9 @@ COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_s
            'max_overlap', 'int_sxx', 'int_syy', 'int_sxy', 'int_syx']
 
 
-class UnstableRun(RuntimeError):
-    pass
+# kinetic energy of the velocity fluctuations per grain, in P d^2 (m = 1): a dense flow at I <= 1 has well
+# under 1; beyond this the run has blown up
+MAX_KINETIC_PER_GRAIN = 100.0
 
 
 def velocity_profile(layers):
@@ -74,9 +76,13 @@ class ShearRecorder:
     @staticmethod
     def guard(row):
         values = dict(zip(COLUMNS, row))
-        if not all(math.isfinite(values[k]) for k in ('sxx', 'syy', 'sxy', 'H', 'kinetic_energy')):
-            raise UnstableRun(f"unstable run at strain {values['strain']:.3f}: stress or height is not finite; "
-                              'lower dt_fraction')
+        where = f"strain {values['strain']:.3f}"
+        if not all(math.isfinite(values[k]) for k in ('sxx', 'syy', 'sxy', 'H', 'kinetic_energy', 'max_overlap')):
+            raise UnstableRun(where, 'stress, height or velocities are not finite', 'lower dt_fraction')
         if values['max_overlap'] > MAX_OVERLAP:
-            raise UnstableRun(f"unstable run at strain {values['strain']:.3f}: overlap {values['max_overlap']:.3g} d "
-                              f'exceeds {MAX_OVERLAP} d; raise kappa or lower dt_fraction')
+            raise UnstableRun(where, f"overlap {values['max_overlap']:.3g} d exceeds {MAX_OVERLAP} d",
+                              'raise kappa or lower dt_fraction')
+        per_grain = values['kinetic_energy'] / len(O.bodies)
+        if per_grain > MAX_KINETIC_PER_GRAIN:
+            raise UnstableRun(where, f'kinetic energy per grain {per_grain:.3g} P d^2 exceeds {MAX_KINETIC_PER_GRAIN:g}',
+                              'lower dt_fraction')

@@ -43,7 +43,7 @@ def bulk_friction(interval_stress, mask):
     """mu* = sum tau / sum P over the masked layers with its error, from the bulk sums averaged over each
     interval between snapshots: block averaging (Flyvbjerg-Petersen) of tau_i - mu* P_i, the ratio's
     linearisation, which keeps the strong correlation of tau and P. interval_stress: [(syy, sxy) per layer]."""
-    from analysis.steady import mean_and_error
+    from common.steady import mean_and_error
     P = np.array([np.sum(np.asarray(p)[mask]) for p, _ in interval_stress])
     tau = np.array([-np.sum(np.asarray(t)[mask]) for _, t in interval_stress])
     mu = np.mean(tau) / np.mean(P)

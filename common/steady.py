@@ -8,6 +8,7 @@ keep at least MIN_BLOCKS blocks, which is the plateau (or a slight overestimate 
 import numpy as np
 
 MIN_BLOCKS = 16
+MIN_WINDOW_STRAIN = 2.0  # the adaptive stop averages over at least this much strain
 
 
 def steady_window(strain, transient_strain):
@@ -87,6 +88,43 @@ def error_plateau(x, growth=1.1):
     return len(levels) >= 3 and levels[-1][1] <= growth * levels[-2][1]
 
 
+def mser_truncation(x, batch=10):
+    """Where the initial transient of x ends: MSER (White, Simulation 69, 323, 1997; Hoad et al., J. Oper.
+    Res. Soc. 61, 1389, 2010) on means of `batch` records: the truncation d minimising the squared standard
+    error of the remaining mean, sum_(i>=d) (y_i - mean_d)^2 / (n - d)^2, over d in the first half. A
+    transient raises the variance of what it is left in more than it lowers the number of points.
+    Returns the index of the first record kept (0 for a series too short to judge)."""
+    x = np.asarray(x, dtype=float)
+    n = len(x) // batch
+    if n < 4:
+        return 0
+    y = x[:n * batch].reshape(n, batch).mean(axis=1)
+    s1, s2 = np.cumsum(y[::-1])[::-1], np.cumsum((y * y)[::-1])[::-1]  # suffix sums
+    m = np.arange(n, 0, -1, dtype=float)
+    stat = (s2 - s1 * s1 / m) / (m * m)
+    return int(np.argmin(stat[:n // 2 + 1])) * batch
+
+
+def transient_end(strain, signals, min_strain=0.0, batch=10):
+    """Strain where the steady state starts: the latest MSER truncation over the signals (e.g. sigma_xy,
+    sigma_yy, nu per record), and at least min_strain. Returns (strain, {signal: its own truncation strain})."""
+    strain = np.asarray(strain, dtype=float)
+    start = np.nonzero(strain >= min_strain)[0]
+    if len(start) == 0:
+        return float(min_strain), {}
+    i0 = start[0]
+    each = {k: float(strain[i0 + mser_truncation(np.asarray(v)[i0:], batch)]) for k, v in signals.items()}
+    return max([float(min_strain), *each.values()]), each
+
+
+def drift(x):
+    """Difference of the means of the second and first halves of x in units of its combined block error
+    (|z| > 3: x drifts over the window). NaN for a series too short to block."""
+    x = np.asarray(x, dtype=float)
+    (m1, e1), (m2, e2) = mean_and_error(x[:len(x) // 2]), mean_and_error(x[len(x) // 2:])
+    return float((m2 - m1) / np.hypot(e1, e2)) if np.isfinite(e1 + e2) and e1 + e2 > 0 else float('nan')
+
+
 def target_reached(time, int_sxy, int_syy, window, target):
     """Adaptive run length: whether mu* over the window is known to +-target. The run may stop when the
     error of mu* (friction_from_stress) is at most target and the blocking errors of both stresses have
@@ -101,3 +139,50 @@ def target_reached(time, int_sxy, int_syy, window, target):
     sxy = interval_means(np.asarray(time)[w], np.asarray(int_sxy)[w])
     syy = interval_means(np.asarray(time)[w], np.asarray(int_syy)[w])
     return bool(f['err'] <= target and error_plateau(sxy) and error_plateau(syy)), f
+
+
+def shear_steady_window(series, min_strain):
+    """The steady window of a plane-shear series (dict of arrays): the records after the data's transient
+    (transient_end over the interval means of sigma_xy and sigma_yy and the record's nu), at least min_strain.
+    Returns (indices, transient strain, {signal: its own truncation strain})."""
+    t, strain = np.asarray(series['time']), np.asarray(series['strain'])
+    signals = {'sxy': np.concatenate([[np.nan], interval_means(t, series['int_sxy'])]),
+               'syy': np.concatenate([[np.nan], interval_means(t, series['int_syy'])]),
+               'nu': np.asarray(series['nu'])}
+    first = 1 if len(strain) > 1 else 0  # record 0 has no interval before it
+    signals = {k: v[first:] for k, v in signals.items()}
+    start, each = transient_end(strain[first:], signals, min_strain)
+    return steady_window(strain, start), start, each
+
+
+STOP_DRIFT_Z = 2.0  # the adaptive stop waits while the halves of the window differ by more (window_drift)
+
+
+def window_drift(series, window, mu=None):
+    """drift (z) over the window of the linearised mu* (-sigma_xy - mu* sigma_yy, interval means), of sigma_yy
+    (interval means) and of nu (records): what MSER leaves of a transient shows as a difference of the halves."""
+    w = np.asarray(window)
+    t = np.asarray(series['time'])[w]
+    sxy, syy = interval_means(t, np.asarray(series['int_sxy'])[w]), interval_means(t, np.asarray(series['int_syy'])[w])
+    mu = -np.mean(sxy) / np.mean(syy) if mu is None else mu
+    return {'mu_star': drift(-sxy - mu * syy), 'syy': drift(syy), 'nu': drift(np.asarray(series['nu'])[w])}
+
+
+def shear_target_reached(series, min_strain, target, rel_target=0.0):
+    """The adaptive stop of plane shear: over the data's steady window (shear_steady_window), spanning at
+    least MIN_WINDOW_STRAIN, mu* is known to +-max(target, rel_target |mu*|) (target_reached) and no signal
+    drifts over the window by more than STOP_DRIFT_Z (MSER trades bias for variance: it leaves a bias of
+    the order of the error, which the drift bounds). Returns (reached, friction_from_stress result or None,
+    transient strain)."""
+    w, start, _ = shear_steady_window(series, min_strain)
+    if len(w) < 2 or series['strain'][w[-1]] - series['strain'][w[0]] < MIN_WINDOW_STRAIN:
+        return False, None, start
+    _, f = target_reached(series['time'], series['int_sxy'], series['int_syy'], w, target)
+    if f is None:
+        return False, None, start
+    reached, f = target_reached(series['time'], series['int_sxy'], series['int_syy'], w,
+                                max(target, rel_target * abs(f['mean'])))
+    if reached:
+        z = window_drift(series, w, f['mean'])
+        reached = all(abs(v) <= STOP_DRIFT_Z for v in z.values() if np.isfinite(v))
+    return reached, f, start

@@ -1,0 +1,141 @@
+"""Run directories: atomic writes, provenance. A file that exists is complete (written then renamed)."""
+import csv
+import io
+import json
+import os
+import subprocess
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def atomic_write_text(path, text):
+    path = Path(path)
+    tmp = path.with_name(path.name + '.tmp')
+    with open(tmp, 'w') as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def atomic_write_json(path, data):
+    atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True) + '\n')
+
+
+def atomic_write_csv(path, columns, rows):
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(columns)
+    w.writerows(rows)
+    atomic_write_text(path, buf.getvalue())
+
+
+def series_file(directory, name):
+    """directory/name, or its gzipped copy (name.gz, as in results/) when only that exists."""
+    path = Path(directory) / name
+    gz = path.with_name(path.name + '.gz')
+    return gz if not path.exists() and gz.exists() else path
+
+
+def read_csv(path):
+    """Columns of a CSV written by atomic_write_csv (or its gzipped copy), as a dict of float lists."""
+    import gzip
+    with (gzip.open(path, 'rt') if str(path).endswith('.gz') else open(path)) as f:
+        r = csv.reader(f)
+        columns = next(r)
+        data = {c: [] for c in columns}
+        for row in r:
+            try:
+                values = [float(v) for v in row]
+            except ValueError:
+                values = []
+            if len(values) != len(columns):
+                break  # a torn last line (the run was killed while appending): what follows is not the run's
+            for c, v in zip(columns, values):
+                data[c].append(v)
+    return data
+
+
+class CsvLog:
+    """A CSV that grows by appending, each append flushed to the disk (rewriting a long series at every
+    checkpoint cost as much as the simulation at high I). Opening it rewrites it atomically with `rows`, the
+    rows a resumed run keeps; a line torn by a kill is dropped by read_csv and by the next opening."""
+
+    def __init__(self, path, columns, rows=()):
+        self.path, self.written = Path(path), len(rows)
+        atomic_write_csv(self.path, columns, rows)
+
+    def append(self, rows):
+        """Write the rows not written yet (rows: the whole series so far)."""
+        new = rows[self.written:]
+        if not new:
+            return
+        with open(self.path, 'a', newline='') as f:
+            csv.writer(f).writerows(new)
+            f.flush()
+            os.fsync(f.fileno())
+        self.written = len(rows)
+
+
+def previous_state(path):
+    path = Path(path)
+    return path.with_name(path.name.replace('.yade.gz', '.prev.yade.gz'))
+
+
+def atomic_save_state(path):
+    """O.save to a temporary name, then rename: a state file that exists is complete. The state it replaces
+    is kept as previous_state(path), to fall back to if the new one is damaged later."""
+    from yade import O
+    path = Path(path)
+    tmp = path.with_name(path.name + '.tmp.yade.gz')
+    O.save(str(tmp))
+    with open(tmp, 'rb') as f:
+        os.fsync(f.fileno())
+    if path.exists():
+        os.replace(path, previous_state(path))
+    os.replace(tmp, path)
+
+
+def git(*args):
+    try:
+        return subprocess.run(['git', '-C', str(REPO), *args], capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ''
+
+
+def source_files():
+    """The repository's files a running scene depends on: the plugin's sources and every module of the
+    repository loaded so far (the scene script, its helpers, the shared statistics), repository-relative."""
+    import sys
+    loaded = {Path(m.__file__).resolve() for m in list(sys.modules.values()) if getattr(m, '__file__', None)}
+    if sys.argv and sys.argv[0].endswith('.py'):
+        loaded.add(Path(sys.argv[0]).resolve())
+    mine = {f for f in loaded if REPO in f.parents and f.suffix == '.py'}
+    plugin = {f for f in (REPO / 'cohesive_law').iterdir() if f.suffix in ('.cpp', '.hpp', '.h')}
+    return sorted(str(f.relative_to(REPO)) for f in mine | plugin)
+
+
+def source_hash(files):
+    """sha256 (12 hex digits) of the named repository files' contents: two runs with the same hash ran the
+    same code, whatever else differs between their git revisions (analysis, tests, documents)."""
+    import hashlib
+    h = hashlib.sha256()
+    for f in files:
+        h.update(f.encode() + b'\0' + (REPO / f).read_bytes() + b'\0')
+    return h.hexdigest()[:12]
+
+
+def provenance():
+    """YADE version, git revision of this checkout (with a -dirty mark) and the hash of the sources the
+    scene runs (source_hash; with a -dirty mark when any of them has uncommitted changes)."""
+    rev = git('describe', '--always', '--dirty') or 'unknown'
+    files = source_files()
+    dirty = bool(git('status', '--porcelain', '--', *files))
+    src = source_hash(files) + ('-dirty' if dirty else '')
+    try:
+        from yade import config
+        yade_version = config.version
+    except ImportError:
+        yade_version = 'unknown'
+    return {'git_revision': rev, 'source_hash': src, 'yade_version': yade_version, 'plugin': 'libcohesive_law.so'}

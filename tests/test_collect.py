@@ -1,0 +1,53 @@
+"""Collecting runs into results/: coarsened plane-shear series keep the exact time averages."""
+import json
+
+import numpy as np
+import pytest
+
+from analysis.collect import coarsen, collect
+from common.run_io import atomic_write_csv, read_csv
+from common.steady import friction_from_stress, steady_window
+
+
+def synthetic_run(path, n=2000, seed=3):
+    rng = np.random.default_rng(seed)
+    t = np.arange(1, n + 1) * 0.2
+    sxy, syy = -0.5 + 0.05 * rng.normal(size=n), 1 + 0.05 * rng.normal(size=n)
+    cols = {'strain': t * 0.05, 'time': t, 'iter': np.arange(1, n + 1) * 100, 'nu': 0.8 + 0.01 * rng.normal(size=n),
+            'max_overlap': rng.uniform(0, 0.01, n), 'int_sxy': np.cumsum(sxy * 0.2), 'int_syy': np.cumsum(syy * 0.2)}
+    path.mkdir(parents=True)
+    atomic_write_csv(path / 'timeseries.csv', list(cols), np.column_stack(list(cols.values())).tolist())
+    (path / 'params.json').write_text(json.dumps({'I': 0.05}))
+    (path / 'state.yade.gz').write_bytes(b'not for results')
+    (path / 'summary.json').write_text(json.dumps({'params': {'I': 0.05}}))
+    return cols
+
+
+def test_coarsened_series_gives_the_same_friction_over_the_same_window_and_the_same_mean_nu():
+    rng = np.random.default_rng(1)
+    n = 4000
+    t = np.arange(1, n + 1) * 0.2
+    full = {'strain': t * 0.05, 'time': t, 'nu': 0.8 + 0.01 * rng.normal(size=n), 'max_overlap': rng.uniform(0, 1, n),
+            'int_sxy': np.cumsum((-0.5 + 0.05 * rng.normal(size=n)) * 0.2), 'int_syy': np.cumsum((1 + 0.05 * rng.normal(size=n)) * 0.2)}
+    coarse = coarsen(full, 10)
+    assert len(coarse['time']) == n // 10 and coarse['max_overlap'].max() == full['max_overlap'].max()
+    w_full, w_coarse = steady_window(full['strain'], 10.0), steady_window(coarse['strain'], 10.0)
+    # the window of the coarse series starts at a block's end: compare over the same span
+    start = coarse['strain'][w_coarse[0]]
+    w_full = steady_window(full['strain'], start - 1e-9)
+    a = friction_from_stress(full['time'], full['int_sxy'], full['int_syy'], w_full)
+    b = friction_from_stress(coarse['time'], coarse['int_sxy'], coarse['int_syy'], w_coarse)
+    assert b['mean'] == pytest.approx(a['mean'], rel=1e-12)
+    assert b['err'] == pytest.approx(a['err'], rel=0.5)  # white noise: blocking of 10-record means, same plateau
+    assert np.mean(coarse['nu']) == pytest.approx(np.mean(full['nu']), rel=1e-12)
+
+
+def test_collect_copies_summaries_and_gzipped_coarse_series_but_never_states(tmp_path):
+    runs, results = tmp_path / 'runs', tmp_path / 'results'
+    synthetic_run(runs / 'k1e4' / 'I0.05_eta0')
+    done = collect(runs, results, every=10)
+    target = results / 'k1e4' / 'I0.05_eta0'
+    assert len(done) == 1 and (target / 'summary.json').exists() and not list(target.glob('state*'))
+    data = read_csv(target / 'timeseries.csv.gz')
+    assert len(data['time']) == 200
+    assert collect(runs, results, every=10) == []  # unchanged: nothing to do

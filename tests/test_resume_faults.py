@@ -1,0 +1,110 @@
+"""Continuing a plane-shear run whose files were damaged, or that is not this run: it falls back to the state
+before the last, or stops with one line naming the file and what to do; never a silent resume of a damaged
+state. Each case damages a copy of one small unfinished run."""
+import gzip
+import json
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import REPO, YADE
+
+SCENE = REPO / 'yade_scripts' / 'plane_shear.py'
+RUN = dict(I=0.2, n=100, transient_strain=0.5, checkpoint_strain=0.5, state_every=0)
+
+
+def shear(out, strain, **extra):
+    args = [f'{k}={v}' for k, v in {**RUN, 'strain': strain, **extra}.items()] + [f'out={out}']
+    return subprocess.run([str(YADE), '-n', '-x', str(SCENE), *args], capture_output=True, text=True, timeout=600)
+
+
+@pytest.fixture(scope='module')
+def unfinished(tmp_path_factory):
+    """A run to strain 1.5 whose summary is removed: to be continued to strain 2."""
+    out = tmp_path_factory.mktemp('resume') / 'run'
+    proc = shear(out, 1.5)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    (out / 'summary.json').unlink()
+    return out
+
+
+@pytest.fixture
+def copy(unfinished, tmp_path):
+    out = tmp_path / 'run'
+    shutil.copytree(unfinished, out)
+    return out
+
+
+def series(out):
+    return np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
+
+
+def continuous(out, end):
+    strain = series(out)['strain']
+    return np.all(np.diff(strain) > 0) and np.max(np.diff(strain)) < 0.05 and strain[-1] == pytest.approx(end, abs=0.02)
+
+
+def error_line(proc):
+    return next((l for l in (proc.stderr + proc.stdout).splitlines() if l.startswith('ERROR: ')), '')
+
+
+def test_truncated_state_falls_back_to_the_previous_one(copy):
+    data = (copy / 'state.yade.gz').read_bytes()
+    (copy / 'state.yade.gz').write_bytes(data[:len(data) // 2])
+    proc = shear(copy, 2)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert 'state.yade.gz does not load' in proc.stdout and 'continuing from state.prev.yade.gz' in proc.stdout
+    assert (copy / 'summary.json').exists() and continuous(copy, 2)
+
+
+def test_both_states_damaged_stops_naming_them_and_what_to_do(copy):
+    for name in ('state.yade.gz', 'state.prev.yade.gz'):
+        (copy / name).write_bytes(gzip.compress(b'<not a yade state>'))
+    proc = shear(copy, 2)
+    line = error_line(proc)
+    assert proc.returncode == 2 and 'state.yade.gz does not load' in line and 'state.prev.yade.gz does not load' in line
+    assert f'remove {copy}' in line and 'Traceback' not in proc.stdout + proc.stderr
+    assert not (copy / 'summary.json').exists()
+
+
+def test_series_cut_short_stops_naming_the_file(copy):
+    lines = (copy / 'timeseries.csv').read_text().splitlines(keepends=True)
+    (copy / 'timeseries.csv').write_text(''.join(lines[:len(lines) // 3]))
+    proc = shear(copy, 2)
+    line = error_line(proc)
+    assert proc.returncode == 2 and 'timeseries.csv ends at step' in line and 'records are missing' in line
+
+
+def test_torn_last_line_of_the_series_is_dropped_and_the_run_continues_without_a_gap(copy):
+    text = (copy / 'timeseries.csv').read_text()
+    (copy / 'timeseries.csv').write_text(text + text.splitlines()[-1][:17])  # a kill in the middle of an append
+    proc = shear(copy, 2)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert continuous(copy, 2)
+
+
+def test_garbled_velocity_profiles_stop_naming_the_file(copy):
+    (copy / 'velocity_profiles.csv').write_text('garbage\n\x00\x01\n')
+    proc = shear(copy, 2)
+    assert proc.returncode == 2 and 'velocity_profiles.csv ends at strain' in error_line(proc)
+
+
+def test_params_that_disagree_with_the_command_stop_naming_the_parameter(copy):
+    proc = shear(copy, 2, I=0.3)
+    line = error_line(proc)
+    assert proc.returncode == 2 and 'was run with I = 0.2, this command has I = 0.3' in line
+
+
+def test_a_directory_of_another_scene_is_refused(copy):
+    (copy / 'params.json').write_text(json.dumps({'protocol': 'steady', 'theta': 22.0}))
+    proc = shear(copy, 2)
+    assert proc.returncode == 2 and 'holds a run of another scene' in error_line(proc)
+    shutil.rmtree(copy)
+
+
+def test_a_damaged_params_file_is_refused(copy):
+    (copy / 'params.json').write_text('{"I": 0.2, ')
+    proc = shear(copy, 2)
+    assert proc.returncode == 2 and 'params.json is damaged' in error_line(proc)

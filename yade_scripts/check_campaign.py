@@ -1,0 +1,96 @@
+"""The Makefile's campaign variables, checked before any run starts: every point it would run goes through
+the scene's own parameter checks (shear_params.check, incline_params.check), so a bad ETA, I, KAPPA, N,
+STRAIN..., a malformed Bo:theta pair or REPLICAS is refused in one line, naming the variable.
+
+    python3 yade_scripts/check_campaign.py VAR=value ...      (make runs it; exit 2 on bad input)
+"""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from incline_params import check as check_incline  # noqa: E402
+from scene_params import BadInput, number  # noqa: E402
+from shear_params import check as check_shear  # noqa: E402
+
+# variable: scene parameter it becomes (for the message)
+SHEAR_VARS = {'N': 'n', 'STRAIN': 'strain', 'TRANSIENT': 'transient_strain', 'TOL_REL': 'target_rel_error',
+              'TOL_ABS': 'target_error', 'MAX_STEPS': 'max_steps'}
+INCLINE_VARS = {'H': 'H', 'LENGTH': 'L', 'KAPPA_INCLINE': 'kappa', 'DURATION': 'duration',
+                'TRANSIENT_TIME': 'transient', 'RAMP_RATE': 'ramp_rate', 'RAMP_TRANSIENT': 'transient'}
+
+
+def words(v, var, parts):
+    """The words of a variable, each with `parts` fields separated by ':'."""
+    out = []
+    for w in v.split():
+        fields = w.split(':')
+        if len(fields) != parts or not all(fields):
+            shape = ':'.join(['x'] * parts)
+            raise BadInput(f'make: {var}: {w!r} is not of the form {shape}')
+        out.append(fields)
+    return out
+
+
+def options(v, var):
+    """key=value words of SHEAR_OPTS / INCLINE_OPTS."""
+    out = {}
+    for w in v.split():
+        k, eq, val = w.partition('=')
+        if not eq or not k:
+            raise BadInput(f'make: {var}: {w!r} is not key=value')
+        out[k] = val
+    return out
+
+
+def relabel(err, var, value):
+    """A scene's message, said of the make variable that gave the value."""
+    return BadInput(f'make: {var} = {value!r}: {str(err).split(": ", 1)[-1]}')
+
+
+def check(env):
+    replicas = env.get('REPLICAS', '1')
+    r = number(replicas)
+    if r is None or r != int(r) or not 1 <= r <= 1000:
+        raise BadInput(f'make: REPLICAS = {replicas!r} is out of range: must be an integer in [1, 1000]')
+    shear_opts = options(env.get('SHEAR_OPTS', ''), 'SHEAR_OPTS')
+    common = {p: env[v] for v, p in SHEAR_VARS.items() if v in env}
+    for v in ('ETA', 'I', 'KAPPA'):
+        for w in env.get(v, '').split():
+            if number(w) is None:
+                raise BadInput(f'make: {v} = "{env[v]}": {w!r} is not a number')
+    for kappa, eta, I in words(env.get('SHEAR_POINTS', ''), 'SHEAR_POINTS', 3):
+        try:
+            check_shear({**common, **shear_opts, 'kappa': kappa, 'eta': eta, 'I': I})
+        except ValueError as err:
+            name = str(err).split(': ', 1)[-1].split(' ', 1)[0]
+            var = next((v for v, p in SHEAR_VARS.items() if p == name), None)
+            var = var or {'kappa': 'KAPPA', 'eta': 'ETA', 'I': 'I'}.get(name, 'SHEAR_OPTS')
+            raise relabel(err, var, env.get(var, f'{kappa}:{eta}:{I}')) from None
+    incline_opts = options(env.get('INCLINE_OPTS', ''), 'INCLINE_OPTS')
+    rates = env.get('RAMP_RATE', '0.02').split() or ['']
+    for var, protocol in (('INCLINE', 'steady'), ('RAMP', 'ramp')):
+        for (bo, theta), rate in ((pair, r) for pair in words(env.get(var, ''), var, 2) for r in rates):
+            given = {p: env[v] for v, p in INCLINE_VARS.items() if v in env and not v.startswith('RAMP')}
+            if protocol == 'ramp':
+                given.update(transient=env.get('RAMP_TRANSIENT', '100'), duration='1e5', ramp_rate=rate)
+            try:
+                check_incline({**given, **incline_opts, 'Bo': bo, 'theta': theta, 'protocol': protocol})
+            except ValueError as err:
+                name = str(err).split(': ', 1)[-1].split(' ', 1)[0]
+                if name == 'transient':
+                    source = 'RAMP_TRANSIENT' if protocol == 'ramp' else 'TRANSIENT_TIME'
+                else:
+                    source = next((v for v, p in INCLINE_VARS.items() if p == name), None)
+                if source in env:
+                    raise relabel(err, source, env[source]) from None
+                raise relabel(err, var, f'{bo}:{theta}') from None
+
+
+if __name__ == '__main__':
+    env = dict(a.split('=', 1) for a in sys.argv[1:] if '=' in a)
+    try:
+        check(env)
+    except BadInput as err:
+        print(f'ERROR: {err}', file=sys.stderr)
+        sys.exit(2)
