@@ -43,7 +43,8 @@ plugin:
 	@install=$(yade_install); [ -n "$$install" ] || { echo "no YADE build cached: run 'make setup'"; exit 1; }; \
 	build=$$(dirname $$install)/build; libdir=$$(dirname $$(find $$install -name libyade.so -print -quit)); \
 	$(MAKE) --no-print-directory -C cohesive_law YADE_BUILD=$$build YADE_LIBDIR=$$libdir OUT=$(CURDIR)/$(BUILD)/plugin \
-	  && { [ "$$(cat $(PREFIX)/.install 2>/dev/null)" = "$$install" ] || bash setup/make_prefix.sh $$install $(PLUGIN) $(PREFIX); }
+	  && { [ "$$(cat $(PREFIX)/.install 2>/dev/null)" = "$$install $$(sha256sum setup/make_prefix.sh | cut -c1-12)" ] \
+	       || bash setup/make_prefix.sh $$install $(PLUGIN) $(PREFIX); }
 
 $(BUILD)/kernel_tests: $(wildcard tests/kernel/*.cpp) $(wildcard cohesive_law/*_kernel.h)
 	mkdir -p $(BUILD)
