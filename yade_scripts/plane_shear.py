@@ -148,7 +148,8 @@ def kept_rows():
     data = read_or_empty(series_file)
     if list(data) != COLUMNS:
         return []
-    return [list(r) for r in zip(*(data[c] for c in COLUMNS))]
+    i = COLUMNS.index('iter')
+    return [[*r[:i], int(r[i]), *r[i + 1:]] for r in zip(*(data[c] for c in COLUMNS))]  # the step, as written
 
 
 if state_file.exists() or previous_state(state_file).exists():  # --- continue an unfinished run ----------
