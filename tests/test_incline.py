@@ -64,12 +64,34 @@ def test_slope_below_stopping_angle_stops_and_rest_stress_is_exactly_hydrostatic
     assert summary['bulk_mu_star'] == pytest.approx(summary['tan_theta'], rel=5e-3)  # the last creep included
 
 
-def test_bad_incline_parameter_stops_before_anything_runs(tmp_path):
-    out = tmp_path / 'bad'
-    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), 'theta=95', f'out={out}'], capture_output=True,
-                          text=True, timeout=120)
-    assert proc.returncode != 0 and 'theta = 95.0 is out of range: must be in [0, 90) degrees' in proc.stdout + proc.stderr
-    assert not out.exists()
+def test_killed_ramp_continues_from_its_state_and_averaging_window(tmp_path):
+    """A ramp killed after its transient, while it averages a window of slope, and rerun with the same
+    command: the series has no gap, the window averaged before the kill is the uninterrupted ramp's bit for
+    bit, and the ramp goes on to a stop. (After the resume the flow is another realisation, the collider's
+    order after O.load, see test_kill_and_full_disk.py: measured, it stopped at 11.95 deg against 10.40.)"""
+    import signal
+    import time
+    ramp = dict(protocol='ramp', theta=21, ramp_rate=0.1, transient=30, duration=1e5, state_every=0)
+    whole, _ = run_incline(tmp_path / 'whole', **ramp)
+    out = tmp_path / 'killed'
+    args = [f'{k}={v}' for k, v in {**SMALL, **ramp}.items()] + [f'out={out}']
+    proc = subprocess.Popen([str(YADE), '-n', '-x', str(SCENE), *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True, env=dict(os.environ, OMP_NUM_THREADS='1'))
+    deadline = time.time() + 600
+    while time.time() < deadline and proc.poll() is None:  # wait for a checkpoint inside the ramp
+        rows = (out / 'timeseries.csv').read_text().splitlines() if (out / 'timeseries.csv').exists() else []
+        if len(rows) > 1 and float(rows[-1].split(',')[0]) > 45:
+            break
+        time.sleep(0.2)
+    assert proc.poll() is None, 'the ramp ended before it could be killed'
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    killed, _ = run_incline(out, **ramp)
+    t = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)['time']
+    assert np.all(np.diff(t) > 0) and np.max(np.diff(t)) < 0.51  # no gap, no repeat
+    assert killed['regime'] == 'stopped' and 5 < killed['stopping_angle'] < 21
+    first = killed['ramp_windows'][0]  # 21 -> 20 deg, t = 30-40: before the kill at t > 45
+    assert first['theta_to'] == whole['ramp_windows'][0]['theta_to'] and first == whole['ramp_windows'][0]
 
 
 def test_ramp_lowers_slope_until_flow_stops_and_reports_stopping_angle(tmp_path):

@@ -19,55 +19,27 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat
 
 from common.incline_profiles import FLOW_VELOCITY, StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
-from contact_engines import cohesive_engines, collision_time
+from common.run_io import REPO, atomic_write_csv
+from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
-from incline_params import PARAMETERS, check, run_name
+from incline_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name
 from incline_recorder import COLUMNS, InclineRecorder, layer_stress_engine
 from packing import polydisperse_radii, random_loose_packing
-from common.run_io import REPO, atomic_save_state, atomic_write_csv, atomic_write_json, provenance
-from run_failure import UnstableRun, failed, guarded_run
+from run_failure import UnstableRun, failed
+from run_lifecycle import RunDir
 from scene_params import read_params
 
 p = read_params(PARAMETERS, check, 'incline')
 wall_start = time.time()
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'incline' / run_name(p)
-out.mkdir(parents=True, exist_ok=True)
-if (out / 'summary.json').exists():
+run = RunDir(out, p, 'incline', kind_key='protocol', may_differ=RESUME_MAY_DIFFER, state_every=p['state_every'])
+if run.finished:
     print(f'{out}: finished already')
     raise SystemExit(0)
-atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
 
 m, g, d = 1.0, 1.0, 1.0
 NU_GUESS = 0.8  # to size the layer and the stiffness before the run
-rng = np.random.default_rng(p['seed'])
-
-# --- the rough base: a row of fixed, contacting grains of the same size distribution, closing the period
-base_d = []
-while sum(base_d) < p['L']:
-    base_d.append(2 * float(polydisperse_radii(1, rng)[0]))
-base_d = np.array(base_d) * p['L'] / sum(base_d)
-L = p['L']
-# --- the flowing grains: as many as fill H at NU_GUESS, dropped from a loose random packing above the base
-mean_area = math.pi / 4 * (1 + 0.2 ** 2 / 3)  # <pi d^2 / 4> for d uniform in [0.8, 1.2]
-n = int(round(NU_GUESS * L * p['H'] / mean_area))
-radii = polydisperse_radii(n, rng)
-loose_height = float(np.sum(np.pi * radii ** 2)) / 0.45 / L
-centres, _, _ = random_loose_packing(radii, 0.45, rng, aspect=L / loose_height)
-base_top = float(base_d.max() / 2)
-cell_height = 3 * loose_height + 20  # far above the layer: nothing wraps around through the top
-O.periodic = True
-O.cell.hSize = Matrix3(L, 0, 0, 0, cell_height, 0, 0, 0, 3 * 1.2)
-
-# stiffness: kn / P_base = kappa with P_base = NU_GUESS (4/pi) g H cos(theta) (weight per unit length)
-P_base = NU_GUESS * 4 / math.pi * g * p['H'] * math.cos(math.radians(p['theta']))
-kn = p['kappa'] * P_base
-mat = O.materials.append(CohesiveTensileMat(kn=kn, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'], restitution=p['e'],
-                                            pullOff=p['Bo'] * m * g))
-x = 0.0
-for dk in base_d:
-    O.bodies.append(disk((x + dk / 2, 0.0), dk / 2, mat, fixed=True))
-    x += dk
-O.bodies.append([disk((c[0], base_top + 1.2 + c[1]), r, mat) for c, r in zip(centres, radii)])
+CHECKPOINT_RECORDS = 20  # records between checkpoints (appends; a state every state_every seconds)
 
 
 def gravity(theta_deg):
@@ -75,20 +47,71 @@ def gravity(theta_deg):
     return (g * math.sin(t), -g * math.cos(t), 0)
 
 
-layers = int(math.ceil(1.5 * p['H'])) + 5
-O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)], lean=p['engines'] == 'lean')
+def build():
+    """The rough base, the grains above it, the material, the engines; returns the number of flowing grains."""
+    rng = np.random.default_rng(p['seed'])
+    # --- the rough base: a row of fixed, contacting grains of the same size distribution, closing the period
+    base_d = []
+    while sum(base_d) < p['L']:
+        base_d.append(2 * float(polydisperse_radii(1, rng)[0]))
+    base_d = np.array(base_d) * p['L'] / sum(base_d)
+    L = p['L']
+    # --- the flowing grains: as many as fill H at NU_GUESS, dropped from a loose random packing above the base
+    mean_area = math.pi / 4 * (1 + 0.2 ** 2 / 3)  # <pi d^2 / 4> for d uniform in [0.8, 1.2]
+    n = int(round(NU_GUESS * L * p['H'] / mean_area))
+    radii = polydisperse_radii(n, rng)
+    loose_height = float(np.sum(np.pi * radii ** 2)) / 0.45 / L
+    centres, _, _ = random_loose_packing(radii, 0.45, rng, aspect=L / loose_height)
+    base_top = float(base_d.max() / 2)
+    cell_height = 3 * loose_height + 20  # far above the layer: nothing wraps around through the top
+    O.periodic = True
+    O.cell.hSize = Matrix3(L, 0, 0, 0, cell_height, 0, 0, 0, 3 * 1.2)
+    # stiffness: kn / P_base = kappa with P_base = NU_GUESS (4/pi) g H cos(theta) (weight per unit length)
+    P_base = NU_GUESS * 4 / math.pi * g * p['H'] * math.cos(math.radians(p['theta']))
+    kn = p['kappa'] * P_base
+    mat = O.materials.append(CohesiveTensileMat(kn=kn, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'], restitution=p['e'],
+                                                pullOff=p['Bo'] * m * g))
+    x = 0.0
+    for dk in base_d:
+        O.bodies.append(disk((x + dk / 2, 0.0), dk / 2, mat, fixed=True))
+        x += dk
+    O.bodies.append([disk((c[0], base_top + 1.2 + c[1]), r, mat) for c, r in zip(centres, radii)])
+    layers = int(math.ceil(1.5 * p['H'])) + 5
+    O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)],
+                                 lean=p['engines'] == 'lean')
+    O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
+
+
+def load_state(path):
+    O.load(str(path))
+    if p['engines'] == 'lean':
+        O.engines = lean_engines(O.engines)
+
+
+L = p['L']
+if run.has_checkpoint():  # --- continue: the scene from its state, the averaging from the progress saved with it
+    saved = run.resume(load_state, lambda: True if run.progress else 'no progress saved with it')
+    recorder = InclineRecorder(O.engines[-2], L)
+    recorder.restore(saved['recorder'])
+    loop = saved['loop']
+    print(f"{out}: continuing from t = {O.time:.1f}", flush=True)
+else:  # --- a new run
+    run.started()
+    build()
+    recorder = InclineRecorder(O.engines[-2], L)
+    # the ramp's windows and the stop rule: everything the loop carries from one record to the next
+    loop = {'theta': p['theta'], 'averaging': False, 'window_from': p['theta'], 'ramp_windows': [], 'ramp_rows': [],
+            'ramp_columns': [], 'stop_rule': StopRule(p['transient'])}
+n = sum(1 for b in O.bodies if b.dynamic)
+kn = O.materials[0].kn
 newton = O.engines[-1]
-O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
-recorder = InclineRecorder(O.engines[-2], L)
 
 # --- run: record every record_time; average profiles after the transient; the ramp lowers the slope
 # and averages the profiles over each span of ramp_window degrees (quasi-steady windows)
-theta = p['theta']
 record_steps = max(1, int(round(p['record_time'] / O.dt)))
-stop_rule = StopRule(p['transient'])
+stop_rule = loop['stop_rule']
 stopping_angle = accelerating_angle = None
 ACCELERATING = 0.05
-window_from, ramp_windows, ramp_rows = p['theta'], [], []
 
 
 def profile_summary(prof, theta_deg):
@@ -119,39 +142,43 @@ def profile_summary(prof, theta_deg):
 
 def close_ramp_window(theta_to):
     """Profiles averaged over the slopes window_from .. theta_to, appended to the ramp's outputs."""
-    global window_from
     if recorder.snapshots:
-        mid = 0.5 * (window_from + theta_to)
+        mid = 0.5 * (loop['window_from'] + theta_to)
         prof = profiles(recorder.sums, recorder.snapshots, recorder.stress(), L, recorder.layer, mid, p['Bo'], m, g, d,
                         recorder.momentum_rate_above())
-        ramp_rows.extend([window_from, theta_to, *row] for row in zip(*prof.values()))
-        ramp_windows.append({'theta_from': window_from, 'theta_to': theta_to, 'snapshots': recorder.snapshots,
-                             **profile_summary(prof, mid)})
-        ramp_columns[:] = ['theta_from', 'theta_to', *prof]
+        loop['ramp_rows'].extend([loop['window_from'], theta_to, *row] for row in zip(*prof.values()))
+        loop['ramp_windows'].append({'theta_from': loop['window_from'], 'theta_to': theta_to, 'snapshots': recorder.snapshots,
+                                     **profile_summary(prof, mid)})
+        loop['ramp_columns'] = ['theta_from', 'theta_to', *prof]
     recorder.reset_sums()
-    window_from = theta_to
+    loop['window_from'] = theta_to
 
 
-ramp_columns = []
-averaging = False
+def checkpoint(force_state=False):
+    run.checkpoint({'timeseries.csv': (COLUMNS, recorder.rows)}, progress={'recorder': recorder.progress(), 'loop': loop},
+                   force_state=force_state)
+
+
 while O.time < p['duration']:
-    guarded_run(out, record_steps)
+    run.run(record_steps)
     if O.time >= p['transient']:
-        if not averaging:  # the window starts here: stress integrals and momenta are taken from now
+        if not loop['averaging']:  # the window starts here: stress integrals and momenta are taken from now
             recorder.reset_sums()
-            averaging = True
+            loop['averaging'] = True
         if p['protocol'] == 'ramp':
-            theta = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
-            newton.gravity = Vector3(*gravity(theta))
+            loop['theta'] = p['theta'] - p['ramp_rate'] * (O.time - p['transient'])
+            newton.gravity = Vector3(*gravity(loop['theta']))
         recorder.accumulate()
-        if p['protocol'] == 'ramp' and abs(window_from - theta) >= p['ramp_window']:
-            close_ramp_window(theta)
+        if p['protocol'] == 'ramp' and abs(loop['window_from'] - loop['theta']) >= p['ramp_window']:
+            close_ramp_window(loop['theta'])
             # a rising slope ends when the flow accelerates: over each of the last two windows, more than
             # ACCELERATING of the driving weight went into accelerating the grains (0 in a steady flow; a
             # quasi-steady ramp at 0.01 deg/time on H = 10 lags by 0.00-0.04, measured)
-            if p['ramp_rate'] < 0 and len(ramp_windows) >= 2 and all(w['bulk_unsteadiness'] > ACCELERATING for w in ramp_windows[-2:]):
-                accelerating_angle = ramp_windows[-2]['theta_from']
+            windows = loop['ramp_windows']
+            if p['ramp_rate'] < 0 and len(windows) >= 2 and all(w['bulk_unsteadiness'] > ACCELERATING for w in windows[-2:]):
+                accelerating_angle = windows[-2]['theta_from']
                 break
+    theta = loop['theta']
     try:
         recorder.record(theta)
     except UnstableRun as err:
@@ -162,12 +189,13 @@ while O.time < p['duration']:
         break
     if p['protocol'] == 'ramp' and not 0 < theta < 89:
         break
+    if len(recorder.rows) % CHECKPOINT_RECORDS == 0:
+        checkpoint()
     if len(recorder.rows) % 200 == 0:
-        atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
         print(f't = {O.time:.0f} / {p["duration"]:g}, theta = {theta:.2f}, U = {recorder.rows[-1][3]:.3f}', flush=True)
+theta = loop['theta']
+checkpoint(force_state=True)  # the end state, to inspect
 
-atomic_write_csv(out / 'timeseries.csv', COLUMNS, recorder.rows)
-atomic_save_state(out / 'state.yade.gz')
 
 series = np.array(recorder.rows)
 summary = {'params': p, 'n': n, 'kn': kn, 'dt': O.dt, 'steps': O.iter, 'time': O.time,
@@ -184,16 +212,17 @@ if not summary['flowed']:  # at rest or creeping (a rocking block is neither at 
     summary['regime'] = 'stopped'
 if p['protocol'] == 'ramp':
     close_ramp_window(theta)
-    if ramp_rows:
-        atomic_write_csv(out / 'profiles_ramp.csv', ramp_columns, ramp_rows)
-    summary['ramp_windows'] = ramp_windows
+    if loop['ramp_rows']:
+        atomic_write_csv(out / 'profiles_ramp.csv', loop['ramp_columns'], loop['ramp_rows'])
+    summary['ramp_windows'] = loop['ramp_windows']
 elif recorder.snapshots:  # also at rest: the static profile must be exactly hydrostatic
     prof = profiles(recorder.sums, recorder.snapshots, recorder.stress(), L, recorder.layer, p['theta'], p['Bo'], m, g, d,
                     recorder.momentum_rate_above())
     atomic_write_csv(out / 'profiles.csv', list(prof), np.column_stack(list(prof.values())).tolist())
     summary.update({'snapshots': recorder.snapshots, **profile_summary(prof, p['theta'])})
-summary['wall_time_s'] = time.time() - wall_start
-atomic_write_json(out / 'summary.json', summary)
+summary['wall_time_s'] = time.time() - wall_start  # this session's
+summary['cpu_time_total_s'] = run.cpu_total()     # every session's, up to its last checkpoint, and this one
+run.finish(summary)
 print(f"{out.name}: regime {summary['regime']}" + (f", bulk mu* = {summary.get('bulk_mu_star', float('nan')):.4f}"
                                                     f" (tan theta = {summary['tan_theta']:.4f})" if 'bulk_mu_star' in summary else '')
       + (f", stopped at {stopping_angle:.2f} deg" if stopping_angle is not None else ''))

@@ -20,9 +20,14 @@ PARAMETERS = {
     'ramp_rate': (0.02, lambda v: 0 < abs(v) <= 1, 'in [-1, 0) or (0, 1] degrees per unit time (ramp: > 0 lowers the slope '
                   'until the flow stops, < 0 raises it until the flow accelerates)'),
     'ramp_window': (1.0, lambda v: 0 < v <= 45, 'in (0, 45] degrees (ramp: profiles averaged over each such span of slope)'),
+    'state_every': (60.0, lambda v: 0 <= v <= 1e5, 'in [0, 1e5] wall seconds between saved states (0 = at every checkpoint)'),
     'engines': ('lean', lambda v: v in ('lean', 'stock'), "'lean' (the plugin's 2D contact loop and integrator) or 'stock' (YADE's)"),
     'out': ('', lambda v: isinstance(v, str), 'a directory path ("" = runs/incline/<name>)'),
 }
+
+
+# what a continued run may change: its length and how it is saved (not the physics, the records or the seed)
+RESUME_MAY_DIFFER = ('duration', 'state_every', 'engines', 'out')
 
 
 def check(params):

@@ -44,6 +44,14 @@ class InclineRecorder:
             share[:, j] += p * below
         return np.cumsum(per_layer[:, ::-1], axis=1)[:, ::-1] - per_layer + share
 
+    def progress(self):
+        """What a continued run needs of the recorder (the rows and the averaging window's sums and marks)."""
+        return {k: getattr(self, k) for k in ('rows', 'sums', 'snapshots', 'stress_marks', 'momentum_marks')}
+
+    def restore(self, progress):
+        for k, v in progress.items():
+            setattr(self, k, v)
+
     def reset_sums(self):
         """Start a new averaging window for the profiles."""
         self.sums = {k: np.zeros(self.layers) for k in SUM_KEYS}

@@ -23,28 +23,23 @@ from common.steady import friction_from_stress, shear_steady_window, shear_targe
 from contact_engines import cohesive_engines, collision_time, lean_engines
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
-from resume import check_same_run, load_checkpoint
-from scene_params import BadInput, read_params, refuse
-from common.run_io import REPO, CsvLog, atomic_save_state, atomic_write_json, previous_state, provenance, read_csv
+from run_lifecycle import RunDir
+from scene_params import read_params
+from common.run_io import REPO, read_csv
 from shear_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name
-from run_failure import UnstableRun, failed, guarded_run
+from run_failure import UnstableRun, failed
 from shear_recorder import COLUMNS, ShearRecorder
 
 # --- parameters: command line key=value, or a yade-batch table line --------------------------------
 p = read_params(PARAMETERS, check, 'plane shear')
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
-out.mkdir(parents=True, exist_ok=True)
-state_file, series_file, summary_file = out / 'state.yade.gz', out / 'timeseries.csv', out / 'summary.json'
+run = RunDir(out, p, 'plane shear', kind_key='I', may_differ=RESUME_MAY_DIFFER, state_every=p['state_every'])
+series_file = out / 'timeseries.csv'
 profile_file = out / 'velocity_profiles.csv'  # v_x/(gamma_dot H) in layers of y/H, per record of the shear
-cost_file = out / 'cost.json'  # CPU seconds and steps of the run so far, over every session
 LAYERS = 8
-if (out / 'params.json').exists() or (out / 'state.yade.gz').exists():  # another run's directory?
-    try:
-        check_same_run(out, p, 'plane shear', RESUME_MAY_DIFFER, 'I')
-    except BadInput as err:
-        refuse(str(err))
-if summary_file.exists():
-    print(f'{out}: finished already ({summary_file.name} exists)')
+PROFILE_COLUMNS = ['strain'] + [f'layer{j}' for j in range(LAYERS)]
+if run.finished:
+    print(f'{out}: finished already (summary.json exists)')
     sys.exit(0)
 
 P, m, d = 1.0, 1.0, 1.0
@@ -57,28 +52,11 @@ def controller():
     return next(e for e in O.engines if isinstance(e, PlaneShearController))
 
 
-cpu_before = json.loads(cost_file.read_text())['cpu_s'] if cost_file.exists() else 0.0  # earlier sessions
-
-
-logs, last_state = {}, [0.0]  # a state costs ~0.1 s: at high I, several checkpoints; saved every state_every s
-
-
-def profile_rows(recorder):
-    return [[strain] + v for strain, (_, v) in recorder.profiles]
-
-
 def checkpoint(recorder, force_state=False):
-    """The new records appended to the series (flushed), and every state_every seconds the state, atomically:
-    a resumed run restarts from the last state and drops the records after it."""
-    if not logs:  # this session's first checkpoint: the files are rewritten with what the run keeps
-        logs['series'] = CsvLog(series_file, COLUMNS, recorder.rows)
-        logs['profiles'] = CsvLog(profile_file, ['strain'] + [f'layer{j}' for j in range(LAYERS)], profile_rows(recorder))
-    logs['series'].append(recorder.rows)
-    logs['profiles'].append(profile_rows(recorder))
-    if force_state or time.time() - last_state[0] >= p['state_every']:
-        atomic_save_state(state_file)
-        atomic_write_json(cost_file, {'cpu_s': cpu_before + time.process_time(), 'steps': O.iter})
-        last_state[0] = time.time()
+    """The new records appended to the series, and every state_every seconds the state (run_lifecycle)."""
+    run.checkpoint({series_file.name: (COLUMNS, recorder.rows),
+                    profile_file.name: (PROFILE_COLUMNS, [[strain] + v for strain, (_, v) in recorder.profiles])},
+                   force_state=force_state)
 
 
 def load_state(path):
@@ -152,11 +130,8 @@ def kept_rows():
     return [[*r[:i], int(r[i]), *r[i + 1:]] for r in zip(*(data[c] for c in COLUMNS))]  # the step, as written
 
 
-if state_file.exists() or previous_state(state_file).exists():  # --- continue an unfinished run ----------
-    try:
-        load_checkpoint(out, 'plane shear', load_state, series_reaches_state)
-    except BadInput as err:
-        refuse(str(err))
+if run.has_checkpoint():  # --- continue an unfinished run ------------------------------------------------
+    run.resume(load_state, series_reaches_state)
     rows = [r for r in kept_rows() if r[COLUMNS.index('iter')] <= O.iter]
     disk_area = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
     recorder = ShearRecorder(controller(), disk_area, rows=rows, profile_from_strain=0, layers=LAYERS)
@@ -167,7 +142,7 @@ if state_file.exists() or previous_state(state_file).exists():  # --- continue a
     print(f'{out}: continuing from strain {controller().strain:.3f}')
 elif p['start_from']:  # --- a warm start from another run's state: new eta and shear rate, then on ---
     source = json.loads((Path(p['start_from']) / 'params.json').read_text())  # checked by shear_params.check
-    atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
+    run.started()
     load_state(Path(p['start_from']) / 'state.yade.gz')
     ctrl = controller()
     set_cohesion(p['eta'] * P * d)
@@ -178,7 +153,7 @@ elif p['start_from']:  # --- a warm start from another run's state: new eta and 
     checkpoint(recorder, force_state=True)
     print(f"{out}: warm start from {p['start_from']} (I = {source['I']:g}, eta = {source['eta']:g})")
 else:  # --- a new run: disks, isotropic compression without cohesion, cohesion on, shear -------------
-    atomic_write_json(out / 'params.json', {**p, 'out': str(out), **provenance()})
+    run.started()
     rng = np.random.default_rng(p['seed'])
     radii = polydisperse_radii(p['n'], rng)
     centres, L, H = random_loose_packing(radii, 0.45, rng, aspect=p['aspect'])
@@ -199,7 +174,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     t_unit = math.sqrt(m / P)
     settled = 0
     for _ in range(2000):
-        guarded_run(out, max(1, int(0.5 * t_unit / O.dt)))
+        run.run(max(1, int(0.5 * t_unit / O.dt)))
         s = ctrl.stress
         if not all(math.isfinite(s[k, k]) for k in (0, 1)):
             failed(out, UnstableRun(f't = {O.time:.1f} of the compression', 'stress is not finite', 'lower dt_fraction'))
@@ -230,7 +205,7 @@ while ctrl.strain < p['strain'] - 1e-12:
     steps = max(1, int(math.ceil(chunk / (rate * O.dt))))
     if p['max_steps']:
         steps = min(steps, shear_start + p['max_steps'] - O.iter)
-    guarded_run(out, steps)
+    run.run(steps)
     checkpoint(recorder)
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
     if p['target_error'] > 0 or p['target_rel_error'] > 0:  # adaptive run length (rule: common.steady)
@@ -272,7 +247,7 @@ mu_star = friction_from_stress(series['time'], series['int_sxy'], series['int_sy
 profile_strain = np.array([s for s, _ in recorder.profiles])
 profile_values = np.array([v for _, (_, v) in recorder.profiles])
 heights = [(j + 0.5) / LAYERS for j in range(LAYERS)]
-cpu_total = cpu_before + time.process_time()
+cpu_total = run.cpu_total()
 summary = {
     'params': p,
     'steady': summarize(series, window, ['mu_star', 'nu', 'sxx', 'syy', 'sxy', 'syx', 'I_measured', 'z',
@@ -305,8 +280,7 @@ summary = {
 # I from the mean pressure (the instantaneous sigma_yy of a cohesive sample can reach zero)
 if summary['stress_time_mean']:
     summary['I_from_mean_stress'] = rate * math.sqrt(m / summary['stress_time_mean']['syy'])
-atomic_write_json(cost_file, {'cpu_s': cpu_total, 'steps': O.iter})
-atomic_write_json(summary_file, summary)
+run.finish(summary)
 mu = summary['mu_star']
 print(f"{out.name}: mu* = {mu['mean']:.4f} +- {mu['err']:.4f}, nu = {summary['steady']['nu']['mean']:.4f}, "
       f"averaged from strain {transient:.2f} to {ctrl.strain:.2f} ({stop_reason})")

@@ -1,0 +1,151 @@
+"""One run's directory and its lifecycle, shared by the scenes: a new run, or the continuation of an
+unfinished one (checked to be the same run, from a state that loads and that the saved records reach, else
+the state before it), checkpoints (series appended and flushed; every `state_every` seconds the state and
+the scene's own progress, atomically, each keeping the one before), a blow-up turned into failed.json, and
+the summary written last. A directory with summary.json is a finished run and is left alone.
+
+    run = RunDir(out, p, 'plane shear', kind_key='I', may_differ=RESUME_MAY_DIFFER)
+    if run.finished: exit;  run.resume(load, reaches) or build a new scene, run.started()
+    run.checkpoint({'timeseries.csv': rows}, progress=..., force_state=...);  run.run(steps);  run.finish(summary)
+"""
+import json
+import os
+import pickle
+import time
+from pathlib import Path
+
+from common.run_io import CsvLog, atomic_save_state, atomic_write_json, previous_state, provenance
+from run_failure import guarded_run
+from scene_params import BadInput, refuse
+
+STATE, PROGRESS = 'state.yade.gz', 'progress.pkl'
+
+
+def check_same_run(out, p, scene, may_differ, kind_key):
+    """params.json of the directory against this command: same scene (it has kind_key), and every parameter
+    outside may_differ (run length, stopping rule, output path) equal."""
+    path = out / 'params.json'
+    try:
+        saved = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise BadInput(f'{scene}: {out} holds a state but no params.json: not a run of this project; '
+                       'give another out= or remove the directory') from None
+    except ValueError:
+        raise BadInput(f'{scene}: {path} is damaged (not JSON): remove {out} to start the run again') from None
+    if kind_key not in saved:
+        raise BadInput(f'{scene}: {out} holds a run of another scene ({path} has no {kind_key!r}): give another out=')
+    for k, v in p.items():
+        if k not in may_differ and k in saved and saved[k] != v:
+            raise BadInput(f'{scene}: {out} was run with {k} = {saved[k]!r}, this command has {k} = {v!r}: '
+                           f'use the same value to continue it, or another out= for a new run')
+
+
+def previous_progress(path):
+    return path.with_name(path.name.replace('.pkl', '.prev.pkl'))
+
+
+class RunDir:
+    def __init__(self, out, p, scene, kind_key, may_differ, state_every=60.0):
+        self.out, self.p, self.scene, self.state_every = Path(out), p, scene, state_every
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.state, self.progress_file = self.out / STATE, self.out / PROGRESS
+        if (self.out / 'params.json').exists() or self.state.exists():  # another run's directory?
+            try:
+                check_same_run(self.out, p, scene, may_differ, kind_key)
+            except BadInput as err:
+                refuse(str(err))
+        self.finished = (self.out / 'summary.json').exists()
+        cost = self.out / 'cost.json'
+        self.cpu_before = json.loads(cost.read_text())['cpu_s'] if cost.exists() else 0.0  # earlier sessions
+        self.logs, self.last_state, self.progress = {}, 0.0, None
+
+    # --- a new run, or a continued one -------------------------------------------------------------------
+    def has_checkpoint(self):
+        return self.state.exists() or previous_state(self.state).exists()
+
+    def started(self):
+        """A new run: its parameters and provenance, written before anything else."""
+        atomic_write_json(self.out / 'params.json', {**self.p, 'out': str(self.out), **provenance()})
+
+    def resume(self, load, reaches):
+        """Load the last checkpoint that can be continued: its state loads (load(path)), its progress (the
+        scene's own, pickled with it) belongs to it, and reaches() says the saved records run up to it
+        (True, or the reason why not); else the one before. Stops the run with one line when neither can
+        be continued. Returns the scene's progress of that checkpoint (None if it saved none)."""
+        from yade import O
+        problems = []
+        for state in (self.state, previous_state(self.state)):
+            if not state.exists():
+                continue
+            try:
+                load(state)
+            except Exception as err:  # YADE's loader raises RuntimeError, OSError, boost archive errors...
+                problems.append(f'{state.name} does not load ({str(err).splitlines()[0] if str(err) else type(err).__name__})')
+                continue
+            # the progress saved with this state: the one of its step (a crash between the two writes leaves
+            # the newer state with the older progress; then the state before it has its own)
+            kept = [f for f in (self.progress_file, previous_progress(self.progress_file)) if f.exists()]
+            saved = next((x for x in map(read_pickle, kept) if x and x.get('iter') == O.iter), None)
+            if kept and saved is None:
+                problems.append(f'no {PROGRESS} of step {O.iter}, the step of {state.name}')
+                continue
+            self.progress = saved['progress'] if saved else None
+            verdict = reaches()
+            if verdict is True:
+                if problems:
+                    print(f'{self.scene}: {self.out}: ' + '; '.join(problems) + f'; continuing from {state.name}', flush=True)
+                return self.progress
+            problems.append(f'{state.name}: {verdict}')
+        refuse(f'{self.scene}: cannot continue {self.out}: ' + '; '.join(problems or ['no state']) +
+               f': remove {self.out} to start the run again')
+
+    # --- while it runs -----------------------------------------------------------------------------------
+    def run(self, steps):
+        guarded_run(self.out, steps)
+
+    def checkpoint(self, series, progress=None, force_state=False):
+        """series: {file name: (columns, rows so far)}, appended (each file is rewritten with what the run
+        keeps at this session's first checkpoint). Every state_every seconds, or when forced: the state and
+        the scene's progress, each atomically and keeping the previous pair; and the cost so far."""
+        from yade import O
+        for name, (columns, rows) in series.items():
+            if name not in self.logs:
+                self.logs[name] = CsvLog(self.out / name, columns, rows)
+            self.logs[name].append(rows)
+        if force_state or time.time() - self.last_state >= self.state_every:
+            atomic_save_state(self.state)
+            if progress is not None:
+                blob = pickle.dumps({'iter': O.iter, 'progress': progress}, protocol=5)
+                if self.progress_file.exists():
+                    os.replace(self.progress_file, previous_progress(self.progress_file))
+                atomic_write_bytes(self.progress_file, blob)
+            atomic_write_json(self.out / 'cost.json', {'cpu_s': self.cpu_total(), 'steps': O.iter})
+            self.last_state = time.time()
+
+    def cpu_total(self):
+        """CPU seconds of every session up to its last checkpoint, and this one's so far."""
+        return self.cpu_before + time.process_time()
+
+    # --- the end -----------------------------------------------------------------------------------------
+    def finish(self, summary):
+        """cost.json, then summary.json, written last: the run is finished."""
+        from yade import O
+        atomic_write_json(self.out / 'cost.json', {'cpu_s': self.cpu_total(), 'steps': O.iter})
+        atomic_write_json(self.out / 'summary.json', summary)
+
+
+def read_pickle(path):
+    try:
+        return pickle.loads(path.read_bytes())
+    except Exception:  # truncated, damaged or foreign: not a progress of ours
+        return None
+
+
+def atomic_write_bytes(path, data):
+    tmp = path.with_name(path.name + '.tmp')
+    with open(tmp, 'wb') as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
