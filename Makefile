@@ -8,10 +8,11 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
-	@echo "make test         C++ kernel tests and the physics tests in YADE (pytest)"
+	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
+	@echo "make test-all     every test, the long ones too (CI)"
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), lean path and stock engines (1 and 2 threads), n = 1000 and 4000"
@@ -53,8 +54,14 @@ $(BUILD)/kernel_tests: $(wildcard tests/kernel/*.cpp) $(wildcard cohesive_law/*_
 test-kernel: $(BUILD)/kernel_tests
 	$(BUILD)/kernel_tests
 
+# two tiers, two processes (pytest-xdist; a file's tests stay on one worker, so its fixtures run once):
+# make test leaves out the tests marked slow (minutes); make test-all runs everything (CI)
+PYTEST := $(PYTHON) -m pytest -q -n 2 --dist loadfile
 test: plugin $(BUILD)/kernel_tests
-	$(PYTHON) -m pytest -q tests
+	$(PYTEST) -m "not slow" tests
+
+test-all: plugin $(BUILD)/kernel_tests
+	$(PYTEST) tests
 
 bench: plugin
 	bin/yade -j 1 -n -x bench/law_vs_stock.py
@@ -140,11 +147,12 @@ SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_ste
 point_word = $(word $(2),$(subst :, ,$(1)))
 SHEAR_RUNS := $(foreach p,$(SHEAR_POINTS),$(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)/summary.json)
 
-# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta (defaults: slopes measured
-# steady at H = 30: Bo 0, 50, 100 at 21, 27, 32 deg (kappa 1e3), Bo 200 at 32 deg (kappa 1e4; it accelerates
-# at 34-40 deg). kappa = kn/P_base = 1e4 as the shear cell's kn/P; at 1e3 a Bo 200 layer deposits as a static block.
-INCLINE ?= 0:21 50:27 100:32 200:32
-RAMP ?= 0:22 50:28 100:32 200:39
+# incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta. kappa = kn/P_base = 1e4 as the
+# shear cell's kn/P (at 1e3 a Bo 200 layer deposits as a static block). Slopes measured at H = 30, kappa = 1e4:
+# Bo 200 steady at 32 deg (accelerates at 34-40), Bo 100 accelerates at 32 (+6 %); at kappa = 1e3 Bo 0, 50 were
+# steady at 21, 27 deg, and kappa = 1e4 grains are the less cohesive: the ramps start at or just above those.
+INCLINE ?= 0:21 50:25 100:28 200:32
+RAMP ?= 0:22 50:26 100:30 200:32
 H ?= 30
 LENGTH ?= 40
 KAPPA_INCLINE ?= 1e4
@@ -230,8 +238,10 @@ law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done
 report: $(RESULTS)/report.md
 campaign: report
-# the runs alone (what a long background campaign runs; the analysis then reads them or their collected copy)
-campaign-runs: runs
+# the runs alone (what a long background campaign runs; the analysis then reads them or their collected copy),
+# incline and shear runs taken in turn, so that with -j 2 one core goes to each until the inclines are done
+interleave = $(subst @, ,$(join $(addsuffix @,$(1)),$(2)))
+campaign-runs: $(call interleave,$(RAMP_RUNS) $(INCLINE_RUNS),$(SHEAR_RUNS))
 
 # finished runs of RESULTS copied into PUBLISH (summaries, coarsened gzipped series; never states) to commit
 PUBLISH ?= results/campaign

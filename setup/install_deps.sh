@@ -8,7 +8,7 @@ pkgs=(
   libboost-iostreams-dev libboost-date-time-dev libboost-regex-dev libboost-thread-dev
   libboost-program-options-dev libboost-chrono-dev libboost-timer-dev libboost-log-dev libboost-atomic-dev
   libeigen3-dev libloki-dev libbz2-dev zlib1g-dev
-  python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest python3-pexpect
+  python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest python3-pytest-xdist python3-pexpect
   # YADE's cmake checks that these import, though our build does not use them
   python3-pygraphviz python3-xlib python3-sphinx python3-tk python3-ipython python3-mpmath python3-future
 )

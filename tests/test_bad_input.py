@@ -109,13 +109,13 @@ def one_line(proc):
 @pytest.fixture(scope='module')
 def outcomes(tmp_path_factory):
     """Every case run (scenes two at a time): [(kind, input, exit status, message, traceback?, out dir made?)]."""
-    def scene(case):
+    def scene(case, tmp):
         script, args, _ = case
-        tmp = tmp_path_factory.mktemp('bad')
         proc, out = run_scene_case(script, args, tmp)
         return (script.stem, args, proc.returncode, one_line(proc), 'Traceback' in proc.stdout + proc.stderr, out.exists())
+    tmps = [tmp_path_factory.mktemp('bad') for _ in SCENE_CASES]  # here: mktemp is not thread-safe
     with ThreadPoolExecutor(2) as pool:
-        rows = list(pool.map(scene, SCENE_CASES))
+        rows = list(pool.map(scene, SCENE_CASES, tmps))
     for assignments, _ in MAKE_CASES:
         proc = run_make_case(assignments)
         rows.append(('make', assignments, proc.returncode, one_line(proc), 'Traceback' in proc.stderr, False))

@@ -9,6 +9,8 @@ import pytest
 
 from conftest import REPO
 
+pytestmark = pytest.mark.slow  # the long tier (make test-all)
+
 FIGURES = ['fig2a_mu_of_I', 'fig2b_law_params', 'fig2cf_mu_of_eta', 'fig3_incline', 'nu_z_of_I']
 # the cohesionless law measured at n = 1000, strain 10 from 4, I = 0.025-0.2, kinetic stress about the centre
 # of mass (results/campaign_n1000/law.csv)

@@ -17,6 +17,8 @@ import pytest
 
 from conftest import REPO, YADE
 
+pytestmark = pytest.mark.slow  # the long tier (make test-all)
+
 SCENE = REPO / 'yade_scripts' / 'plane_shear.py'
 ARGS = ['I=0.2', 'n=100', 'strain=4', 'transient_strain=0.5', 'checkpoint_strain=0.25', 'state_every=0']
 

@@ -89,6 +89,7 @@ def halves_agree(series, column, transient, resolution=0.0):
     return abs(m1 - m2) < max(3 * np.hypot(e1, e2), resolution) + 1e-12
 
 
+@pytest.mark.slow
 def test_cohesionless_friction_and_packing_fraction_steady_and_friction_grows_with_I(runs):
     # steady: checked where the window spans many correlation times (at I = 0.025 and n = 200, mu* and nu
     # wander over about a strain unit and 3 strain units are not enough to estimate their error)
@@ -106,6 +107,7 @@ def test_cohesionless_friction_and_packing_fraction_steady_and_friction_grows_wi
     assert fast['steady']['nu']['mean'] < slow['steady']['nu']['mean']   # dilatancy with I
 
 
+@pytest.mark.slow
 def test_cohesion_raises_friction_and_lowers_packing_fraction(runs):
     dry, _ = runs(0.1, 0, 15, 3)
     wet, _ = runs(0.1, 50, 5, 2)
@@ -143,6 +145,7 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
     assert rerun.returncode == 0 and 'finished already' in rerun.stdout
 
 
+@pytest.mark.slow
 def test_batch_mode_runs_each_table_line(tmp_path):
     table = tmp_path / 'shear.table'
     table.write_text('I eta n strain transient_strain out\n'
@@ -156,6 +159,7 @@ def test_batch_mode_runs_each_table_line(tmp_path):
         assert summary['params']['eta'] == eta and summary['params']['n'] == 64
 
 
+@pytest.mark.slow
 def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_path):
     source, _ = runs(0.1, 0, 15, 3)
     fresh, _ = runs(0.2, 0, 8, 2)
@@ -170,6 +174,7 @@ def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_p
         warm['steady']['nu']['err'], fresh['steady']['nu']['err']) + 0.002
 
 
+@pytest.mark.slow
 def test_warm_start_from_a_different_system_is_refused_before_anything_runs(runs, tmp_path):
     source, _ = runs(0.1, 0, 15, 3)
     proc = run_shear(tmp_path / 'bad_warm', I=0.2, n=300, start_from=source['params']['out'])
@@ -177,6 +182,7 @@ def test_warm_start_from_a_different_system_is_refused_before_anything_runs(runs
     assert not (tmp_path / 'bad_warm').exists()
 
 
+@pytest.mark.slow
 def test_adaptive_run_stops_once_friction_is_known_to_the_target(tmp_path):
     summary, _ = finished(tmp_path / 'adaptive', I=0.2, eta=0, n=200, strain=60, transient_strain=2, target_error=0.01)
     assert summary['stopped_at_target'] and summary['strain_reached'] < 60
