@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -36,6 +36,10 @@ setup: deps yade plugin
 
 deps:
 	bash setup/install_deps.sh
+
+# Debian's SLURM and munge, for campaigns through SLURM on this machine (setup/local_slurm.sh) and their test
+cluster-deps:
+	bash setup/install_deps.sh slurm-wlm munge
 
 yade: deps
 	bash setup/build_yade.sh > /dev/null
@@ -143,9 +147,14 @@ SHEAR_POINTS ?= $(if $(strip $(ETA)$(I)$(KAPPA)),$(call grid,$(or $(KAPPA),1e4),
 empty :=
 space := $(empty) $(empty)
 opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
-SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_steps$(MAX_STEPS)_from$(TRANSIENT)$(call opts_tag,$(SHEAR_OPTS))
+# REPLICAS=k: k seeds per point, run side by side, each to the target error times sqrt(k) (the analysis
+# combines them: the wall time to an answer falls as cores are added)
+REPLICAS ?= 1
+replica_tol = $(shell awk 'BEGIN { print $(1) * sqrt($(REPLICAS)) }')
+SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_steps$(MAX_STEPS)_from$(TRANSIENT)$(if $(filter-out 1,$(REPLICAS)),_rep$(REPLICAS))$(call opts_tag,$(SHEAR_OPTS))
 point_word = $(word $(2),$(subst :, ,$(1)))
-SHEAR_RUNS := $(foreach p,$(SHEAR_POINTS),$(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)/summary.json)
+replica_tags := $(if $(filter-out 1,$(REPLICAS)),$(addprefix _s,$(shell seq 2 $(REPLICAS))))
+SHEAR_RUNS := $(foreach p,$(SHEAR_POINTS),$(foreach r,_s1 $(replica_tags),$(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)$(filter-out _s1,$(r))/summary.json))
 
 # incline: steady runs at Bo:theta pairs, ramps lowering the slope from Bo:theta. kappa = kn/P_base = 1e4 as the
 # shear cell's kn/P (at 1e3 a Bo 200 layer deposits as a static block). Slopes measured at H = 30, kappa = 1e4:
@@ -161,7 +170,6 @@ TRANSIENT_TIME ?= 300
 RAMP_RATE ?= 0.02 0.01
 RAMP_TRANSIENT ?= 100
 INCLINE_OPTS ?=
-REPLICAS ?= 1
 INCLINE_DIR := $(RESULTS)/incline_H$(H)_L$(LENGTH)_k$(KAPPA_INCLINE)$(call opts_tag,$(INCLINE_OPTS))
 pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
 INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json)
@@ -175,9 +183,22 @@ incline: $(INCLINE_RUNS)
 ramps: $(RAMP_RUNS)
 runs: $(ALL_RUNS)
 
+# ---- where a run goes: a core of this machine, or a SLURM job of its own (LAUNCH=slurm; make -j N bounds the
+# jobs in flight). SLURM_OPTS: sbatch's other options (--partition, --account, --qos); SLURM_MEM per job.
+LAUNCH ?= local
+SLURM_OPTS ?=
+SLURM_MEM ?= 2G
+export SLURM_MEM SLURM_OPTS
+# time limits: a plane-shear point's from its step cap at 2.5e6 disk-steps per second (a loaded core, measured
+# 2.5-6.5e6), plus 10 minutes of preparation; an incline run's a day (a job that times out continues when resubmitted)
+SLURM_TIME_SHEAR ?= $(if $(filter 0,$(MAX_STEPS)),1-00:00:00,$(shell awk 'BEGIN { print int($(MAX_STEPS) * $(N) / 2.5e6 / 60) + 10 }'))
+SLURM_TIME_INCLINE ?= 1-00:00:00
+# $(1) job name, $(2) its time limit (sbatch --time), $(3) the command; the run's log is $(@D).log either way
+launch = $(if $(filter slurm,$(LAUNCH)),bash setup/slurm_run.sh $(@D) $(1) $(2) -- $(3),$(3) >> $(@D).log 2>&1)
+
 # every variable that reaches a run, checked by the scenes' own rules before any run starts
 CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
-  DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS
+  DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS LAUNCH
 .PHONY: check-vars
 check-vars:
 	@$(PYTHON) yade_scripts/check_campaign.py $(foreach v,$(CHECKED_VARS),'$(v)=$($(v))')
@@ -188,22 +209,26 @@ restored = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(RE
 started = mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 failed = { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
 
-# $* = k<kappa>/I<I>_eta<eta>
+# $* = k<kappa>/I<I>_eta<eta>[_s<seed>]
+shear_point = $(subst _, ,$(lastword $(subst /, ,$(1))))
 shear_kappa = $(patsubst k%,%,$(firstword $(subst /, ,$(1))))
-shear_I = $(patsubst I%,%,$(firstword $(subst _, ,$(lastword $(subst /, ,$(1))))))
-shear_eta = $(patsubst eta%,%,$(lastword $(subst _, ,$(lastword $(subst /, ,$(1))))))
-shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_kappa,$*) n=$(N) strain=$(STRAIN) \
-  transient_strain=$(TRANSIENT) target_rel_error=$(TOL_REL) target_error=$(TOL_ABS) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
+shear_I = $(patsubst I%,%,$(word 1,$(call shear_point,$(1))))
+shear_eta = $(patsubst eta%,%,$(word 2,$(call shear_point,$(1))))
+shear_seed = $(if $(word 3,$(call shear_point,$(1))),seed=$(patsubst s%,%,$(word 3,$(call shear_point,$(1)))))
+shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_kappa,$*) $(call shear_seed,$*) n=$(N) \
+  strain=$(STRAIN) transient_strain=$(TRANSIENT) target_rel_error=$(call replica_tol,$(TOL_REL)) \
+  target_error=$(call replica_tol,$(TOL_ABS)) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
 $(SHEAR_DIR)/%/summary.json: | plugin check-vars
 	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
-	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args) >> $(@D).log 2>&1 || $(failed); }
+	  $(call launch,cf-shear-$(subst /,-,$*),$(SLURM_TIME_SHEAR),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args)) \
+	  || $(failed); }
 	$(call progress,$(SHEAR_RUNS))
 
 incline_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE)
 $(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin check-vars
 	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
-	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) \
-	  transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || $(failed); }
+	  $(call launch,cf-incline-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
+	    $(incline_args) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(INCLINE_RUNS))
 
 # $* = Bo<Bo>_theta<theta>_rate<rate>
@@ -211,8 +236,8 @@ ramp_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$(firstword $(subst _rate
   kappa=$(KAPPA_INCLINE) ramp_rate=$(lastword $(subst _rate, ,$*))
 $(INCLINE_DIR)/ramp_%_from$(RAMP_TRANSIENT)/summary.json: | plugin check-vars
 	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
-	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) \
-	  transient=$(RAMP_TRANSIENT) duration=1e5 $(INCLINE_OPTS) out=$(@D) >> $(@D).log 2>&1 || $(failed); }
+	  $(call launch,cf-ramp-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
+	    protocol=ramp $(ramp_args) transient=$(RAMP_TRANSIENT) duration=1e5 $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(RAMP_RUNS))
 
 # the same shear runs as a yade-batch table: bin/yade-batch -j 2 <table> yade_scripts/plane_shear.py

@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from common.incline_profiles import bulk_mask  # noqa: E402
-from analysis.law import fit_linear, law_table, load_runs, points  # noqa: E402
+from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
 I_BAND = 0.25  # incline layers within +-25 % of the target I are compared with the law at that I
@@ -210,7 +210,7 @@ def fig3(incline, out_dir, ramp_slopes=2):
 
 
 def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
-    runs = load_runs(shear_dir)
+    runs = combine_replicas(load_runs(shear_dir))
     table = law_table(runs, I_max)
     made = [fig2a(runs, out_dir, I_max), nu_z(runs, out_dir)]
     if table:

@@ -94,15 +94,59 @@ def drifting(run):
 
 
 def is_steady(run, tolerance=PRESSURE_TOLERANCE):
-    """The steady-state rule (module docstring): the pressure balance, and no drift over the window."""
+    """The steady-state rule (module docstring): the pressure balance, and no drift over the window (for
+    replicas combined: every replica)."""
+    if 'members' in run:
+        return all(is_steady(m, tolerance) for m in run['members'])
     return pressure_balanced(run, tolerance) and not drifting(run)
 
 
 def is_homogeneous(run):
     """The run's own verdict (common.homogeneity: mean banding index below its threshold); runs that did not
-    record profiles over time count as homogeneous."""
+    record profiles over time count as homogeneous (for replicas combined: every replica)."""
+    if 'members' in run:
+        return all(is_homogeneous(m) for m in run['members'])
     h = run.get('homogeneity') or {}
     return h.get('homogeneous') is not False
+
+
+def combine(values, errors):
+    """Replicas' means and block errors: the inverse-variance mean, and the larger of two errors, the one
+    the block errors give, 1/sqrt(sum w), and the one the scatter between replicas gives (k - 1 degrees of
+    freedom); returns (mean, error, scatter error / block error)."""
+    v, e = np.asarray(values, dtype=float), np.asarray(errors, dtype=float)
+    w = 1 / e ** 2
+    mean = float(np.sum(w * v) / np.sum(w))
+    block = float(1 / np.sqrt(np.sum(w)))
+    scatter = float(np.sqrt(np.sum(w * (v - mean) ** 2) / ((len(v) - 1) * np.sum(w))))
+    return mean, max(block, scatter), scatter / block
+
+
+def combine_replicas(runs):
+    """One entry per (kappa, eta, I): a single run as it is, replicas (other seeds) combined (combine) into
+    a run-like dict with 'replicas', 'members' and 'replica_factor' (the scatter error over the block error of
+    mu*: near 1 when the block errors are right)."""
+    groups = {}
+    for r in runs:
+        groups.setdefault((*key(r), float(r['params']['I'])), []).append(r)
+    out = []
+    for k, members in sorted(groups.items()):
+        if len(members) == 1:
+            out.append({**members[0], 'replicas': 1})
+            continue
+        mu, mu_err, factor = combine([m['mu_star']['mean'] for m in members], [m['mu_star']['err'] for m in members])
+        syy = combine([m['mu_star']['syy']['mean'] for m in members], [m['mu_star']['syy']['err'] for m in members])
+        steady = {}
+        for q in members[0]['steady']:
+            mean, err, _ = combine([m['steady'][q]['mean'] for m in members], [m['steady'][q]['err'] for m in members])
+            steady[q] = {'mean': mean, 'err': err, 'err_converged': all(m['steady'][q]['err_converged'] for m in members)}
+        first = min(members, key=lambda m: m['params'].get('seed', 1))
+        out.append({**first, 'members': members, 'replicas': len(members), 'replica_factor': factor,
+                    'mu_star': {'mean': mu, 'err': mu_err, 'syy': {'mean': syy[0], 'err': syy[1]}}, 'steady': steady,
+                    'cpu_time_total_s': sum(m.get('cpu_time_total_s', 0.0) for m in members),
+                    'strain_averaged_total': sum(m.get('strain_reached', 0) - m['steady_window']['from_strain'] for m in members),
+                    'dir': ' '.join(m['dir'] for m in members)})
+    return out
 
 
 def usable(run):
@@ -178,7 +222,7 @@ def format_table(table):
 
 POINT_COLUMNS = ['eta', 'kappa', 'I', 'n', 'mu', 'mu_err', 'nu', 'nu_err', 'z', 'syy_over_P', 'strain_averaged',
                  'steady', 'homogeneous', 'cpu_s', 'transient_strain', 'strain_reached', 'stop_reason', 'target_err',
-                 'banding_index', 'drift_mu', 'drift_nu', 'replicas', 'dir']
+                 'banding_index', 'drift_mu', 'drift_nu', 'replicas', 'replica_factor', 'dir']
 
 
 def point_row(run):
@@ -189,15 +233,17 @@ def point_row(run):
     h = run.get('homogeneity') or {}
     start = w.get('from_strain', p.get('transient_strain'))
     reached = run.get('strain_reached', p.get('strain'))
+    averaged = run.get('strain_averaged_total', reached - start)  # replicas: over all of them
     target = max(p.get('target_error', 0), p.get('target_rel_error', 0) * abs(mu['mean']))
     return {'eta': p['eta'], 'kappa': kappa(run), 'I': p['I'], 'n': run.get('n', p.get('n')), 'mu': mu['mean'],
             'mu_err': mu['err'], 'nu': st['nu']['mean'], 'nu_err': st['nu']['err'], 'z': st['z']['mean'],
-            'syy_over_P': mu.get('syy', {}).get('mean', float('nan')), 'strain_averaged': reached - start,
+            'syy_over_P': mu.get('syy', {}).get('mean', float('nan')), 'strain_averaged': averaged,
             'steady': int(is_steady(run)), 'homogeneous': int(is_homogeneous(run)),
             'cpu_s': run.get('cpu_time_total_s', run.get('cpu_time_s', float('nan'))), 'transient_strain': start,
             'strain_reached': reached, 'stop_reason': run.get('stop_reason', 'strain'), 'target_err': target,
             'banding_index': h.get('mean_index', float('nan')), 'drift_mu': z.get('mu_star', float('nan')),
-            'drift_nu': z.get('nu', float('nan')), 'replicas': 1, 'dir': run['dir']}
+            'drift_nu': z.get('nu', float('nan')), 'replicas': run.get('replicas', 1),
+            'replica_factor': run.get('replica_factor', float('nan')), 'dir': run['dir']}
 
 
 def points_table(runs):
@@ -232,7 +278,7 @@ def main(argv=None):
     ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max',
                     help='fit only the runs with I <= this (the linear law bends above I ~ 0.2 in 2D)')
     args = ap.parse_args(argv)
-    runs = load_runs(args.root)
+    runs = combine_replicas(load_runs(args.root))
     if not runs:
         sys.exit(f'no finished run (summary.json) under {args.root}')
     for w in provenance_check(runs):

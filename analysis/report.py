@@ -11,7 +11,7 @@ import numpy as np
 
 from analysis.figures import load_incline
 from common.incline_profiles import stopped_at
-from analysis.law import law_table, load_runs, point_row, points_table, provenance_check
+from analysis.law import combine_replicas, law_table, load_runs, point_row, points_table, provenance_check
 from common.run_io import atomic_write_text
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
@@ -102,7 +102,7 @@ def incline_section(incline):
 
 
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
-    runs = load_runs(shear_dir)
+    runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
     incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)

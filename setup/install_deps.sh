@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Debian packages needed to build YADE and the plugin, and to run the tests and the analysis.
-# Installs only what is missing, so a set-up machine returns at once.
+# Installs only what is missing, so a set-up machine returns at once. With arguments: those packages instead.
 set -euo pipefail
 pkgs=(
   build-essential cmake ccache bzip2 libgtest-dev
@@ -12,6 +12,7 @@ pkgs=(
   # YADE's cmake checks that these import, though our build does not use them
   python3-pygraphviz python3-xlib python3-sphinx python3-tk python3-ipython python3-mpmath python3-future
 )
+[ $# -gt 0 ] && pkgs=("$@")  # or the packages named (make cluster-deps)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

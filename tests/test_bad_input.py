@@ -74,6 +74,7 @@ MAKE_CASES = [
     ('INCLINE=0:21 50', 'INCLINE'), ('INCLINE=0:95', 'INCLINE'), ('INCLINE=x:20', 'INCLINE'),
     ('RAMP=0:21:3', 'RAMP'), ('RAMP_RATE=0', 'RAMP_RATE'), ('H=1', 'H'), ('LENGTH=-4', 'LENGTH'),
     ('DURATION=100 TRANSIENT_TIME=200', 'TRANSIENT_TIME'), ('REPLICAS=0', 'REPLICAS'), ('REPLICAS=two', 'REPLICAS'),
+    ('REPLICAS=2.5', 'REPLICAS'), ('REPLICAS=2 SHEAR_OPTS=seed=3', 'REPLICAS'), ('LAUNCH=cluster', 'LAUNCH'),
 ]
 # the material's attributes (CohesiveTensileMat): ValueError at construction, naming the attribute
 MATERIAL_CASES = [('kn', -1.0), ('kn', 0.0), ('restitution', 0.0), ('restitution', 1.5), ('frictionCoeff', -0.1),

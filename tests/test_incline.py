@@ -54,9 +54,12 @@ def test_killed_ramp_continues_from_its_state_and_averaging_window(tmp_path):
     proc = subprocess.Popen([str(YADE), '-n', '-x', str(SCENE), *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True, env=dict(os.environ, OMP_NUM_THREADS='1'))
     deadline = time.time() + 600
-    while time.time() < deadline and proc.poll() is None:  # wait for a checkpoint inside the ramp
+    # wait until the series reaches t > 65: the rows are appended at each checkpoint (every 10 time units)
+    # just before its state is written, so the state of t = 60 is complete by then (a kill during the state of
+    # t = 50 would fall back to t = 40, where the first window may still be open)
+    while time.time() < deadline and proc.poll() is None:
         rows = (out / 'timeseries.csv').read_text().splitlines() if (out / 'timeseries.csv').exists() else []
-        if len(rows) > 1 and float(rows[-1].split(',')[0]) > 45:
+        if len(rows) > 1 and float(rows[-1].split(',')[0] or 0) > 65:
             break
         time.sleep(0.2)
     assert proc.poll() is None, 'the ramp ended before it could be killed'
@@ -66,7 +69,7 @@ def test_killed_ramp_continues_from_its_state_and_averaging_window(tmp_path):
     t = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)['time']
     assert np.all(np.diff(t) > 0) and np.max(np.diff(t)) < 0.51  # no gap, no repeat
     assert killed['regime'] == 'stopped' and 5 < killed['stopping_angle'] < 21
-    first = killed['ramp_windows'][0]  # 21 -> 20 deg, t = 30-40: before the kill at t > 45
+    first = killed['ramp_windows'][0]  # 21 -> 20 deg, t = 30-40: saved before the kill
     assert first['theta_to'] == whole['ramp_windows'][0]['theta_to'] and first == whole['ramp_windows'][0]
 
 

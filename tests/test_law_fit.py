@@ -1,5 +1,6 @@
 """The law fit on synthetic data with a known answer."""
 import numpy as np
+import pytest
 
 from analysis.law import fit_linear, law_table
 
@@ -32,3 +33,19 @@ def test_law_table_groups_runs_by_kappa_and_eta():
     t = law_table(runs)
     assert set(t) == {(1e4, 0), (1e4, 50)}  # a single point at 1e5 is not a fit
     assert abs(t[1e4, 0]['mu_s'] - 0.25) < 1e-9 and abs(t[1e4, 50]['b'] - 3.0) < 1e-9 and abs(t[1e4, 0]['a'] - 0.3) < 1e-9
+
+
+def test_replicas_combine_to_the_error_of_their_mean_and_catch_underestimated_block_errors():
+    from analysis.law import combine
+    rng = np.random.default_rng(9)
+    # 4 replicas whose block errors are right: the combined error is the error of the mean, sigma / 2
+    inside, trials = 0, 2000
+    for _ in range(trials):
+        mu = 0.5 + rng.normal(0, 0.02, 4)
+        mean, err, factor = combine(mu, np.full(4, 0.02))
+        inside += abs(mean - 0.5) < err
+    assert err == pytest.approx(0.01, rel=0.5) and 0.68 <= inside / trials <= 0.85  # max(block, scatter): a bit above 68 %
+    # block errors 3 times too small: the scatter between replicas says so and sets the error
+    mu = 0.5 + rng.normal(0, 0.06, 8)
+    mean, err, factor = combine(mu, np.full(8, 0.02))
+    assert factor > 2 and err > 1.5 * 0.02 / np.sqrt(8)

@@ -51,9 +51,13 @@ def relabel(err, var, value):
 def check(env):
     replicas = env.get('REPLICAS', '1')
     r = number(replicas)
-    if r is None or r != int(r) or not 1 <= r <= 1000:
-        raise BadInput(f'make: REPLICAS = {replicas!r} is out of range: must be an integer in [1, 1000]')
+    if r is None or r != int(r) or not 1 <= r <= 64 or replicas.strip() != str(int(r)):
+        raise BadInput(f'make: REPLICAS = {replicas!r} is out of range: must be an integer in [1, 64] (written as one)')
+    if env.get('LAUNCH', 'local') not in ('local', 'slurm'):
+        raise BadInput(f"make: LAUNCH = {env['LAUNCH']!r}: must be 'local' (this machine's cores) or 'slurm' (a job per run)")
     shear_opts = options(env.get('SHEAR_OPTS', ''), 'SHEAR_OPTS')
+    if r > 1 and 'seed' in shear_opts:
+        raise BadInput('make: SHEAR_OPTS sets seed with REPLICAS > 1: the replicas take seeds 1 to REPLICAS')
     common = {p: env[v] for v, p in SHEAR_VARS.items() if v in env}
     for v in ('ETA', 'I', 'KAPPA'):
         for w in env.get(v, '').split():

@@ -26,7 +26,8 @@ def attempt(case):
         O.engines[-1].damping = 0.2
     O.dt = 1e-4
     try:
-        O.run(5, True)
+        for _ in range(5):  # one step at a time: O.run right after an engine raised could return at once (seen under load)
+            O.step()
     except RuntimeError as err:
         return str(err)
     return None
