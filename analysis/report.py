@@ -101,6 +101,21 @@ def incline_section(incline):
     return lines, wall
 
 
+def failed_section(roots):
+    """The runs that blew up (failed.json, no summary.json) and why: they are not in the tables above."""
+    failed = sorted(p for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
+                    if not (p.parent / 'summary.json').exists())
+    if not failed:
+        return []
+    import json
+    lines = ['## Failed runs', '', '| run | cause | setting to change |', '|---|---|---|']
+    for p in failed:
+        f = json.loads(p.read_text())
+        lines.append(f"| {p.parent.relative_to(Path(p.parents[2]))} | {f.get('cause', f.get('error', '?'))} at {f.get('where', '?')} "
+                     f"(step {f.get('iter', '?')}) | {f.get('setting', '')} |")
+    return lines + ['']
+
+
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
@@ -110,7 +125,7 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     lines = [f'# Campaign report: {results}', '',
              f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
              f'{incline_wall / 3600:.2f} h (wall, one core each) for {len(incline)} incline runs.', '']
-    lines += shear_lines + [''] + incline_lines + ['', '## Figures', '']
+    lines += shear_lines + [''] + incline_lines + [''] + failed_section([shear_dir, *incline_dirs]) + ['## Figures', '']
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():
             rel = os.path.relpath(fig_dir / f'{name}.png', Path(out).parent)

@@ -183,7 +183,8 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
         if settled == 2:
             break
     else:
-        raise RuntimeError(f'isotropic compression did not reach P in t = {O.time:.0f}: stress {s[0, 0]:.3f}, {s[1, 1]:.3f}')
+        failed(out, UnstableRun(f't = {O.time:.0f} of the compression', f'the stress did not settle at P '
+                                f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P)', 'lower dt_fraction or raise kappa'))
     print(f'compressed: nu = {disk_area / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
 
     set_cohesion(p['eta'] * P * d)
@@ -206,6 +207,8 @@ while ctrl.strain < p['strain'] - 1e-12:
     if p['max_steps']:
         steps = min(steps, shear_start + p['max_steps'] - O.iter)
     run.run(steps)
+    if recorder.failure:
+        failed(out, recorder.failure)
     checkpoint(recorder)
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
     if p['target_error'] > 0 or p['target_rel_error'] > 0:  # adaptive run length (rule: common.steady)

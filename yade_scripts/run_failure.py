@@ -16,17 +16,25 @@ class UnstableRun(RuntimeError):
         self.where, self.cause, self.setting = where, cause, setting
 
 
+def parse(text):
+    """(message, where, cause, setting) of an UnstableRun message found in text (YADE wraps an engine's error
+    in its own report, with the traceback), or (text, None, None, None)."""
+    import re
+    m = re.search(MARK + r' at (.+?): (.+); ([^;\n]+)$', text, re.M)
+    return (m.group(0), *m.groups()) if m else (text.strip().splitlines()[0] if text.strip() else text, None, None, None)
+
+
 def failed(out, err):
     """Write failed.json for the error and stop the process with one line and EXIT_UNSTABLE."""
     from yade import O
-    record = {'error': str(err), 'iter': O.iter, 'time': O.time, 'written': time.strftime('%Y-%m-%dT%H:%M:%S')}
-    if isinstance(err, UnstableRun):
-        record.update(where=err.where, cause=err.cause, setting=err.setting)
+    message, where, cause, setting = parse(str(err))
+    record = {'error': message, 'where': where, 'cause': cause, 'setting': setting, 'iter': O.iter, 'time': O.time,
+              'written': time.strftime('%Y-%m-%dT%H:%M:%S')}
     atomic_write_json(out / 'failed.json', record)
     import os
     import sys
     sys.stdout.flush()
-    print(f'ERROR: {err} (step {O.iter}; {out / "failed.json"})', file=sys.stderr, flush=True)
+    print(f'ERROR: {message} (step {O.iter}; {out / "failed.json"})', file=sys.stderr, flush=True)
     os._exit(EXIT_UNSTABLE)
 
 

@@ -35,6 +35,7 @@ class ShearRecorder:
     def __init__(self, controller, disk_area, grain_mass=1.0, rows=None, profile_from_strain=float('inf'), layers=8):
         self.controller, self.disk_area, self.grain_mass = controller, disk_area, grain_mass
         self.rows = rows if rows is not None else []
+        self.failure = None  # an UnstableRun the guard found: the run is paused, the scene reports it
         self.profile_from_strain, self.layers = profile_from_strain, layers
         self.profiles = []  # (strain, (y/H, v_x/(gamma_dot H))) per record in the steady window
 
@@ -67,7 +68,12 @@ class ShearRecorder:
                overlap_sum / n_real if n_real else 0.0, overlap_max]
         integral = c.stressTimeIntegral
         row += [integral[0, 0], integral[1, 1], integral[0, 1], integral[1, 0]]
-        self.guard(row)
+        try:
+            self.guard(row)
+        except UnstableRun as err:  # not raised through the PyRunner (YADE would print its traceback): pause
+            self.failure = err
+            O.pause()
+            return
         self.rows.append(row)
         if c.strain >= self.profile_from_strain:
             y, v = velocity_profile(self.layers)

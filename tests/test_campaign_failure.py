@@ -1,0 +1,27 @@
+"""A point made to fail (kn/P = 40 at I = 1: overlaps beyond the 0.1 d guard within a tenth of a strain) in a
+campaign with a healthy one: it stops with its cause, the step and the setting to change, leaves failed.json,
+`make -k` goes on with the other point, and the progress line and the report list it."""
+import json
+import subprocess
+
+from conftest import REPO
+
+
+def test_a_blow_up_leaves_failed_json_and_the_campaign_goes_on_and_lists_it(tmp_path):
+    args = ['make', '-k', '-j', '1', '--no-print-directory', 'shear', f'RESULTS={tmp_path}', 'REUSE=', 'N=64',
+            'SHEAR_POINTS=40:0:1 1e4:0:0.2', 'STRAIN=1', 'TRANSIENT=0.5', 'TOL_REL=0', 'TOL_ABS=0']
+    proc = subprocess.run(args, cwd=REPO, capture_output=True, text=True, timeout=600)
+    assert proc.returncode != 0  # make -k: the failed point fails the make, after the others ran
+    failed = next(tmp_path.rglob('I1_eta0/failed.json'))
+    f = json.loads(failed.read_text())
+    assert f['cause'].startswith('overlap') and f['setting'] == 'raise kappa or lower dt_fraction' and f['iter'] > 0
+    assert not (failed.parent / 'summary.json').exists()
+    assert next(tmp_path.rglob('I0.2_eta0/summary.json')).exists()
+    assert 'run failed' in proc.stdout and 'ERROR: unstable run at strain' in proc.stdout  # the log's last lines
+    assert '1 failed' in proc.stdout and 'failed: ' in proc.stdout and 'overlap' in proc.stdout  # the progress line
+    report = tmp_path / 'report.md'
+    shear = next(tmp_path.glob('shear_*'))
+    subprocess.run(['/usr/bin/python3', '-m', 'analysis.report', '--results', str(tmp_path), '--shear', str(shear),
+                    '--out', str(report)], cwd=REPO, check=True, capture_output=True, timeout=300)
+    text = report.read_text()
+    assert '## Failed runs' in text and 'I1_eta0' in text and 'raise kappa or lower dt_fraction' in text
