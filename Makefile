@@ -254,7 +254,8 @@ $(RESULTS)/law.json: $(SHEAR_RUNS)
 	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --points $(RESULTS)/points.csv --I-max $(LAW_I_MAX)
 
 $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
-	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX) && touch $@
+	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX)
+	$(PYTHON) -m analysis.collapse $(SHEAR_DIR) --out $(RESULTS)/collapse.json --figure $(@D) && touch $@
 
 $(RESULTS)/report.md: $(RESULTS)/figures/.done
 	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@ --I-max $(LAW_I_MAX)

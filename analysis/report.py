@@ -18,7 +18,8 @@ FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
            ('fig2cf_mu_of_eta', 'μ*(η) at fixed I: plane-shear law against incline layers (paper, Fig. 2c–f)'),
            ('fig3_incline', 'velocity and I profiles down the incline (paper, Fig. 3)'),
-           ('nu_z_of_I', 'solid fraction and coordination number against I')]
+           ('nu_z_of_I', 'solid fraction and coordination number against I'),
+           ('collapse_mu_nu', 'μ* and ν against η, the attraction range 4 Nc/kn and the adhesion energy 8 Nc²/(3 kn), per κ')]
 
 
 def settings(runs, keys):
@@ -101,6 +102,31 @@ def incline_section(incline):
     return lines, wall
 
 
+def collapse_section(runs):
+    """Which combination of eta and kappa mu* depends on (analysis.collapse): per I, each candidate's
+    roughness (1: collapses within the errors) and its falsification pairs."""
+    from analysis.collapse import CANDIDATES, analyse, verdict
+    res = analyse(runs)
+    if not res:
+        return []
+    lines = ['## Which combination of η and κ? (analysis.collapse)', '',
+             'Candidates: η alone; the range of the attraction 4 Nc/kn = 4 η d/κ; the adhesion energy 8 Nc²/(3 kn) = '
+             '8 η² P d²/(3 κ); η/κ^α with α fitted. Roughness: each point against the line through its neighbours in '
+             'the candidate, mean square in combined errors (~1: one curve). Falsification pairs: the same candidate '
+             'value within 15 %, η differing by 3× or more; z = Δμ*/error.', '',
+             '| I | points | best α | ' + ' | '.join(f'{n}: roughness, verdict, pairs (z)' for n in CANDIDATES) + ' |',
+             '|---|---|---|' + '---|' * len(CANDIDATES)]
+    for I, r in res.items():
+        cells = []
+        for n in CANDIDATES:
+            z = ', '.join(f"{q['a']['eta']:g}/{q['a']['kappa']:g}–{q['b']['eta']:g}/{q['b']['kappa']:g}: {q['z']:+.1f}"
+                          for q in r[n]['pairs'])
+            cells.append(f"{r[n]['roughness']:.1f}, {verdict(n, r)}{', ' + z if z else ''}")
+        lines.append(f"| {I:g} | {len(r['points'])} | {r['alpha']:.2f} (roughness {r['alpha_roughness']:.1f}) | "
+                     + ' | '.join(cells) + ' |')
+    return lines + ['']
+
+
 def failed_section(roots):
     """The runs that blew up (failed.json, no summary.json) and why: they are not in the tables above."""
     failed = sorted(p for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
@@ -125,7 +151,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     lines = [f'# Campaign report: {results}', '',
              f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
              f'{incline_wall / 3600:.2f} h (wall, one core each) for {len(incline)} incline runs.', '']
-    lines += shear_lines + [''] + incline_lines + [''] + failed_section([shear_dir, *incline_dirs]) + ['## Figures', '']
+    lines += (shear_lines + [''] + collapse_section(runs) + incline_lines + [''] + failed_section([shear_dir, *incline_dirs])
+              + ['## Figures', ''])
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():
             rel = os.path.relpath(fig_dir / f'{name}.png', Path(out).parent)

@@ -23,41 +23,62 @@ void LayerStressIntegrator::action()
 		if (v->size() != n) v->assign(n, 0);
 	auto layerOf = [&](Real y) { return layer_stress::layer_of<Real>((y - origin) / thickness, layers); };
 
-	// kinetic part: velocities relative to each layer's mean velocity
+	// One pass over the bodies into compact arrays (positions of all, for the contacts; mass, velocity and layer of
+	// the dynamic ones in the layers), read again from there: the Body and State heap objects are read once per
+	// step, not three times (this engine took as long as the contact loop, measured). State::pos is a reference
+	// into se3 (a dependent load): se3.position is read instead. Same arithmetic, in the same order, as before.
+	auto& bodies = *scene->bodies;
+	posX.resize(bodies.size());
+	posY.resize(bodies.size());
+	grains.clear();
 	std::vector<Real> mass(n, 0), momX(n, 0), momY(n, 0);
-	for (const auto& b : *scene->bodies) {
-		if (!b || !b->isDynamic()) continue;
-		const int j = layerOf(b->state->pos[1]);
+	for (const auto& b : bodies) {
+		if (!b) continue;
+		const State& s = *b->state;
+		const Real   y = s.se3.position[1];
+		posX[b->getId()] = s.se3.position[0];
+		posY[b->getId()] = y;
+		if (!b->isDynamic()) continue;
+		const int j = layerOf(y);
 		if (j < 0) continue;
-		mass[j] += b->state->mass;
-		momX[j] += b->state->mass * b->state->vel[0];
-		momY[j] += b->state->mass * b->state->vel[1];
+		const Real m = s.mass, vx = s.vel[0], vy = s.vel[1];
+		mass[j] += m;
+		momX[j] += m * vx;
+		momY[j] += m * vy;
+		grains.push_back({ m, vx, vy, j });
 	}
+	// kinetic part: velocities relative to each layer's mean velocity
 	const Real dt = scene->dt;
-	for (const auto& b : *scene->bodies) {
-		if (!b || !b->isDynamic()) continue;
-		const int j = layerOf(b->state->pos[1]);
-		if (j < 0) continue;
-		const Real vx = b->state->vel[0] - momX[j] / mass[j], vy = b->state->vel[1] - momY[j] / mass[j];
-		const Real m  = b->state->mass * dt;
+	for (const Grain& g : grains) {
+		const int  j  = g.layer;
+		const Real vx = g.vx - momX[j] / mass[j], vy = g.vy - momY[j] / mass[j];
+		const Real m  = g.mass * dt;
 		sxxIntegral[j] += m * vx * vx;
 		syyIntegral[j] += m * vy * vy;
 		sxyIntegral[j] += m * vx * vy;
 	}
 	// contact part
-	const bool periodic = scene->isPeriodic;
+	const bool     periodic = scene->isPeriodic;
+	const Matrix3r h        = periodic ? scene->cell->hSize : Matrix3r::Zero();
 	for (const auto& I : *scene->interactions) {
 		if (!I->isReal()) continue;
-		const Vector3r& p1 = Body::byId(I->getId1(), scene)->state->pos;
-		Vector3r        l  = Body::byId(I->getId2(), scene)->state->pos - p1;
-		if (periodic) l += scene->cell->intrShiftPos(I->cellDist);
-		const auto*    phys = static_cast<const NormShearPhys*>(I->phys.get());
-		const Vector3r f    = (phys->normalForce + phys->shearForce) * dt; // on body 2
-		const Real     lo = (p1[1] - origin) / thickness, hi = lo + l[1] / thickness;
+		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
+		const Real       p1x = posX[id1], p1y = posY[id1];
+		Real             lx = posX[id2] - p1x, ly = posY[id2] - p1y;
+		if (periodic) { // Cell::intrShiftPos: hSize * cellDist (z: 0 in the plane)
+			const Vector3i& c  = I->cellDist;
+			const Real      c0 = c[0], c1 = c[1], c2 = c[2];
+			lx += h(0, 0) * c0 + h(0, 1) * c1 + h(0, 2) * c2;
+			ly += h(1, 0) * c0 + h(1, 1) * c1 + h(1, 2) * c2;
+		}
+		const auto* phys = static_cast<const NormShearPhys*>(I->phys.get());
+		const Real  fx   = (phys->normalForce[0] + phys->shearForce[0]) * dt; // on body 2
+		const Real  fy   = (phys->normalForce[1] + phys->shearForce[1]) * dt;
+		const Real  lo = (p1y - origin) / thickness, hi = lo + ly / thickness;
 		layer_stress::branch_shares<Real>(lo, hi, layers, [&](int j, Real w) {
-			sxxIntegral[j] += w * f[0] * l[0];
-			syyIntegral[j] += w * f[1] * l[1];
-			sxyIntegral[j] += w * f[0] * l[1];
+			sxxIntegral[j] += w * fx * lx;
+			syyIntegral[j] += w * fy * ly;
+			sxyIntegral[j] += w * fx * ly;
 		});
 	}
 	timeIntegral += dt;

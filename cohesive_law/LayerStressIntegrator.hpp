@@ -11,6 +11,13 @@
 namespace yade {
 
 class LayerStressIntegrator : public GlobalEngine {
+	struct Grain {
+		Real mass, vx, vy;
+		int  layer;
+	};
+	std::vector<Real>  posX, posY; // per body id, this step (scratch, not saved)
+	std::vector<Grain> grains;     // the dynamic bodies in the layers, this step
+
 public:
 	void action() override;
 	void validate() const;

@@ -1,0 +1,169 @@
+"""On which combination of eta and kappa does mu* depend? The law's candidates, tested on the plane-shear
+points at fixed I:
+
+- eta alone (the paper's premise: kappa large enough not to matter),
+- the range of the attraction, 4 Nc / kn = 4 eta d / kappa (in d),
+- the adhesion energy, the work to pull a contact apart from rest, 8 Nc^2 / (3 kn) = 8 eta^2 P d^2 / (3 kappa),
+- and eta / kappa^alpha with alpha fitted (alpha = 0: eta; 1: the range; 1/2: the energy).
+
+A candidate collapses the data when points with the same value of it have the same mu*, whatever eta and
+kappa are. The test of each: pairs of points with (nearly) the same candidate value and eta differing by a
+factor of 3 or more; their difference in units of the combined error. And the collapse quality over all
+points: each point against the line through its neighbours in the candidate (roughness).
+
+    python3 -m analysis.collapse RUNS_DIR [--out collapse.json] [--figure DIR]
+"""
+import argparse
+import json
+import sys
+
+import numpy as np
+
+from analysis.law import combine_replicas, kappa, load_runs, usable
+
+CANDIDATES = {  # name: (exponent alpha of eta / kappa^alpha, the variable's value from eta and kappa, label)
+    'eta': (0.0, lambda eta, k: eta, 'η = Nc/(P d)'),
+    'range': (1.0, lambda eta, k: 4 * eta / k, 'attraction range 4 Nc/kn (d)'),
+    'energy': (0.5, lambda eta, k: 8 * eta ** 2 / (3 * k), 'adhesion energy 8 Nc²/(3 kn) (P d²)'),
+}
+SAME = 0.15      # candidate values within 15 % count as the same
+ETA_FACTOR = 3   # ... for a pair whose eta differ by at least this factor
+
+
+def points_at(runs, I, quantity='mu_star'):
+    """[(eta, kappa, value, err)] of the usable cohesive runs at this I (eta > 0: at eta = 0 every candidate
+    is 0)."""
+    out = []
+    for r in runs:
+        if abs(r['params']['I'] - I) > 1e-9 or not usable(r) or r['params']['eta'] <= 0:
+            continue
+        q = r['mu_star'] if quantity == 'mu_star' else r['steady'][quantity]
+        out.append((float(r['params']['eta']), kappa(r), q['mean'], q['err']))
+    return out
+
+
+def roughness(x, value, err):
+    """The collapse quality (after Houdayer and Hartmann, Phys. Rev. B 70, 014418, 2004): each point against
+    the straight line (in log x) through its two neighbours in x, in units of the combined error; the mean
+    of the squares. ~1 when mu* is a smooth function of x within its errors, >> 1 when points of the same
+    x disagree. (A global fit would also count a curve it cannot follow.)"""
+    order = np.argsort(x)
+    t = np.log(np.asarray(x, dtype=float))[order]
+    v, e = np.asarray(value, dtype=float)[order], np.asarray(err, dtype=float)[order]
+    if len(v) < 3:
+        return float('nan')
+    terms = []
+    for i in range(1, len(v) - 1):
+        span = t[i + 1] - t[i - 1]
+        w = 0.5 if span == 0 else (t[i + 1] - t[i]) / span  # weight of the left neighbour
+        line = w * v[i - 1] + (1 - w) * v[i + 1]
+        terms.append((v[i] - line) ** 2 / (e[i] ** 2 + (w * e[i - 1]) ** 2 + ((1 - w) * e[i + 1]) ** 2))
+    return float(np.mean(terms))
+
+
+def best_alpha(pts, alphas=np.linspace(0, 1.5, 151)):
+    """The exponent alpha of eta / kappa^alpha with the smoothest mu* (least roughness), and the roughness
+    profile over alphas."""
+    eta, k, v, e = (np.array(c) for c in zip(*pts))
+    r = np.array([roughness(eta / k ** a, v, e) for a in alphas])
+    return float(alphas[np.nanargmin(r)]), alphas, r
+
+
+def pairs(pts, name):
+    """Pairs of points whose candidate values agree within SAME and whose eta differ by ETA_FACTOR or more:
+    [(point a, point b, candidate a, candidate b, z = (mu_a - mu_b) / combined error)]."""
+    _, f, _ = CANDIDATES[name]
+    out = []
+    for i, a in enumerate(pts):
+        for b in pts[i + 1:]:
+            ca, cb = f(a[0], a[1]), f(b[0], b[1])
+            if abs(ca / cb - 1) <= SAME and max(a[0], b[0]) / min(a[0], b[0]) >= ETA_FACTOR:
+                out.append((a, b, ca, cb, (a[2] - b[2]) / np.hypot(a[3], b[3])))
+    return out
+
+
+def analyse(runs, I_values=(0.025, 0.1, 0.2)):
+    """{I: {'points', per candidate: roughness and its pairs, 'alpha': best alpha}} for the I with data."""
+    out = {}
+    for I in I_values:
+        pts = points_at(runs, I)
+        if len({p[1] for p in pts}) < 2 or len(pts) < 3:
+            continue  # one stiffness only: nothing to collapse
+        res = {'points': [dict(zip(('eta', 'kappa', 'mu', 'mu_err'), p)) for p in pts]}
+        eta, k, v, e = (np.array(c) for c in zip(*pts))
+        for name, (alpha, f, _) in CANDIDATES.items():
+            res[name] = {'roughness': roughness(f(eta, k), v, e),
+                         'pairs': [{'a': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), a)),
+                                    'b': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), b)), 'z': float(z)}
+                                   for a, b, _, _, z in pairs(pts, name)]}
+        res['alpha'], alphas, r = best_alpha(pts)
+        res['alpha_roughness'] = float(np.nanmin(r))
+        out[I] = res
+    return out
+
+
+def verdict(name, res):
+    """'collapses', 'fails' or 'untested' for a candidate at one I, from its falsification pairs (|z| <= 3
+    for every pair: collapses)."""
+    p = res[name]['pairs']
+    if not p:
+        return 'untested'
+    return 'collapses' if all(abs(q['z']) <= 3 for q in p) else 'fails'
+
+
+def figure(runs, out_dir, I_values=(0.025, 0.1)):
+    """mu* and nu against eta, the range and the energy at each I, coloured by kappa."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from analysis.figures import save
+    rows = [I for I in I_values if points_at(runs, I)]
+    if not rows:
+        return None
+    fig, axes = plt.subplots(2 * len(rows), 3, figsize=(12, 3.3 * 2 * len(rows)), squeeze=False)
+    kappas = sorted({kappa(r) for r in runs})
+    cmap = plt.get_cmap('plasma')
+    col = {k: cmap(i / max(1, len(kappas) - 1) * 0.85) for i, k in enumerate(kappas)}
+    for row, I in enumerate(rows):
+        for q, quantity, label in ((0, 'mu_star', 'μ*'), (1, 'nu', 'ν')):
+            pts = points_at(runs, I, quantity)
+            for c, (name, (_, f, xlabel)) in enumerate(CANDIDATES.items()):
+                ax = axes[2 * row + q][c]
+                for k in kappas:
+                    sel = [p for p in pts if p[1] == k]
+                    if sel:
+                        eta, _, v, e = zip(*sel)
+                        ax.errorbar([f(x, k) for x in eta], v, yerr=e, fmt='o', color=col[k], capsize=2, label=f'κ = {k:g}')
+                ax.set_xscale('log')
+                ax.set_xlabel(xlabel)
+                ax.set_ylabel(f'{label} at I = {I:g}')
+        axes[2 * row][0].legend(fontsize=7)
+    return save(fig, out_dir, 'collapse_mu_nu')
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('root')
+    ap.add_argument('--out')
+    ap.add_argument('--figure', help='directory for collapse_mu_nu.png/pdf')
+    args = ap.parse_args(argv)
+    runs = combine_replicas(load_runs(args.root))
+    if not runs:
+        sys.exit(f'no finished run under {args.root}')
+    res = analyse(runs)
+    for I, r in res.items():
+        print(f"I = {I:g}: {len(r['points'])} points; best alpha (eta / kappa^alpha) = {r['alpha']:.2f} "
+              f"(roughness {r['alpha_roughness']:.2f})")
+        for name in CANDIDATES:
+            zs = ', '.join(f"{q['a']['eta']:g}/{q['a']['kappa']:g} vs {q['b']['eta']:g}/{q['b']['kappa']:g}: z = {q['z']:+.1f}"
+                           for q in r[name]['pairs'])
+            print(f"  {name:7s} roughness {r[name]['roughness']:7.2f}  {verdict(name, r):10s} {zs}")
+    if args.out:
+        from common.run_io import atomic_write_text
+        atomic_write_text(args.out, json.dumps({str(k): v for k, v in res.items()}, indent=2) + '\n')
+    if args.figure:
+        print(figure(runs, args.figure))
+
+
+if __name__ == '__main__':
+    main()
