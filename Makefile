@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -16,7 +16,8 @@ help:
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), lean path and stock engines (1 and 2 threads), n = 1000 and 4000"
-	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS, in turn and at the same time, one core each (make bench-deps first)"
+	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS (pair granular and gran/hooke/history), in turn and at the same time, one core each (make bench-deps first)"
+	@echo "make bench-n      disk-steps/s against n = 250 ... 64000, every engine (results/throughput_vs_n.{csv,png})"
 	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
 	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
 	@echo "make ramps        incline ramps lowering the slope from RAMP=\"Bo:theta ...\" until the flow stops (RAMP_RATE)"
@@ -114,6 +115,11 @@ runs/bench_cells/cell_n%.json: | plugin
 bench-lammps: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps --together --repeats 5 --csv results/vs_lammps_together.csv
+	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps-hooke --together --repeats 5 --csv results/vs_lammps_hooke_together.csv
+
+# disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
+bench-n: plugin
+	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/throughput_vs_n.py --csv results/throughput_vs_n.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------
 # Each run is its output directory; its summary.json (written last, atomically) is the file target,

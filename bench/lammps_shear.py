@@ -4,7 +4,10 @@
 # rolling friction, Lees-Edwards shear at rate 0.05 (fix deform xy erate, remap v) and the height
 # following the pressure (fix deform/pressure y, the same gain and strain-rate cap as our controller).
 # Runs with the PyPI wheel `lammps` (make bench-deps); bench/vs_lammps.py sets the environment.
-#   bench/lammps_shear.py N [STEPS]   (prints one RESULT line)
+# STYLE `hooke` runs `pair_style gran/hooke/history` instead (Silbert's chute model, the style most LAMMPS
+# granular users run): its damping is m_eff gamma_n with one gamma_n, exact in e for the mean pair only.
+#   bench/lammps_shear.py N [STEPS] [granular|hooke]   (prints one RESULT line)
+import math
 import os
 import sys
 import tempfile
@@ -17,6 +20,16 @@ from bench.dense_lattice import DENSITY, GP, KN, KT_OVER_KN, MU, RESTITUTION, SH
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
+style = sys.argv[3] if len(sys.argv) > 3 else 'granular'
+if style not in ('granular', 'hooke'):
+    raise SystemExit(f'lammps_shear: STYLE = {style} is not known: must be granular or hooke')
+# gran/hooke/history: m_eff h'' + m_eff gamma_n h' + kn h = 0 gives e for gamma_n = 2 w0 (-ln e) / sqrt(pi^2 + ln^2 e),
+# w0 = sqrt(kn / m_eff), at the mean pair (two disks of diameter 1, mass 1: m_eff = 0.5)
+ln_e = math.log(RESTITUTION)
+GAMMA_N = 2 * math.sqrt(KN / 0.5) * -ln_e / math.sqrt(math.pi ** 2 + ln_e ** 2)
+PAIR = {'granular': f'pair_style granular\npair_coeff * * hooke {KN} {RESTITUTION} tangential linear_history '
+                    f'{KT_OVER_KN * KN} 0.0 {MU} damping coeff_restitution',
+        'hooke': f'pair_style gran/hooke/history {KN} {KT_OVER_KN * KN} {GAMMA_N} 0.0 {MU} 0\npair_coeff * *'}[style]
 cell = load_cell(n)
 with tempfile.NamedTemporaryFile('w', suffix='.data', delete=False) as f:
     f.write(f"disks\n\n{n} atoms\n1 atom types\n0 {cell['L']} xlo xhi\n0 {cell['H']} ylo yhi\n-0.5 0.5 zlo zhi\n"
@@ -36,8 +49,7 @@ newton off
 comm_modify vel yes
 read_data {data}
 set group all density/disc {DENSITY}
-pair_style granular
-pair_coeff * * hooke {KN} {RESTITUTION} tangential linear_history {KT_OVER_KN * KN} 0.0 {MU} damping coeff_restitution
+{PAIR}
 neighbor 0.2 bin
 neigh_modify delay 0 every 1 check yes
 fix integrate all nve/sphere disc
@@ -56,5 +68,5 @@ lmp.command(f'run {steps}')
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0
 contacts = lmp.extract_compute('total', 0, 0) / 2
 box_lo, box_hi = lmp.extract_box()[0], lmp.extract_box()[1]
-print(f'RESULT engine=lammps n={n} threads=1 disk_steps_per_s={n * steps / cpu:.0f} disk_steps_per_wall_s={n * steps / wall:.0f} contacts_per_disk={contacts / n:.2f} '
+print(f'RESULT engine={"lammps" if style == "granular" else "lammps-hooke"} n={n} threads=1 disk_steps_per_s={n * steps / cpu:.0f} disk_steps_per_wall_s={n * steps / wall:.0f} contacts_per_disk={contacts / n:.2f} '
       f'height={box_hi[1] - box_lo[1]:.2f} syy={lmp.get_thermo("pyy"):.3f}')

@@ -5,7 +5,7 @@ bench/lammps_shear.py (LAMMPS wheel) in turn, lean stock LAMMPS lean stock LAMMP
 noise hits all alike; each starts from the same steady cell (bench/prepare_cell.py) and is timed in CPU
 seconds of its process. With --together, the engines of a repeat run at the same time, one core each.
 Prints every run, the medians and the ratios per n, and writes them to a CSV.
-Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps]
+Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps lammps-hooke]
        [--together] [--csv results/vs_lammps.csv]
        python3 bench/vs_lammps.py --from-csv results/vs_lammps_together_se3.csv   (the summary of a saved run)
 """
@@ -24,7 +24,7 @@ from common.run_io import atomic_write_csv  # noqa: E402
 VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flows' / 'bench-venv'))
 
 
-ENGINES = ('yade', 'yade-stock', 'lammps')
+ENGINES = ('yade', 'yade-stock', 'lammps', 'lammps-hooke')  # lammps: pair granular; lammps-hooke: gran/hooke/history
 
 
 def run(engine, n, steps):
@@ -37,6 +37,7 @@ def run(engine, n, steps):
             raise SystemExit(f'no LAMMPS wheel in {VENV}: run make bench-deps')
         env['LD_LIBRARY_PATH'] = f"{VENV / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"  # MPICH of the wheel
         cmd = [str(VENV / 'bin' / 'python'), 'bench/lammps_shear.py', str(n), str(steps)]
+        cmd += ['hooke'] if engine == 'lammps-hooke' else []
     out = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
     lines = [l for l in out.stdout.splitlines() if l.startswith('RESULT')]
     if out.returncode or not lines:
@@ -54,6 +55,8 @@ def summarize(rows, engines, ns):
             paired = ', '.join(f'{y / l:.2f}' for y, l in zip(runs['yade'], runs['lammps']))
             line += (f"   {statistics.median(runs['yade']) / statistics.median(runs['lammps']):>13.2f}   {paired:<18}"
                      f"  {max(runs['yade']) / max(runs['lammps']):.2f}")
+        if {'yade', 'lammps-hooke'} <= set(engines):
+            line += f"   lean / hooke {statistics.median(runs['yade']) / statistics.median(runs['lammps-hooke']):.2f}"
         if {'yade', 'yade-stock'} <= set(engines):
             line += f"   lean / stock {statistics.median(runs['yade']) / statistics.median(runs['yade-stock']):.2f}"
         print(line)
@@ -65,7 +68,7 @@ def main():
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=5000)
     ap.add_argument('--csv', default=None)
-    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all three)')
+    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all four)')
     ap.add_argument('--together', action='store_true',
                     help="run a repeat's engines at the same time, one core each (as many cores as engines): "
                          'the load of a shared machine then hits both alike, far less noise in the ratio than in turn')

@@ -1,0 +1,87 @@
+"""Disk-steps per CPU second against n for our lean path, YADE's stock engines and LAMMPS's two granular
+styles (pair granular, gran/hooke/history), on the benchmark cell (bench/prepare_cell.py) at each n.
+
+The engines of a repeat run in turn (lean, stock, granular, hooke, lean, ...), so that the host's load
+hits them alike; each run does about DISK_STEPS disk-steps. A cell is prepared once per n, sheared for
+3 strain units up to n = 4000 and for the same number of disk-steps above (the bench measures the cost of
+a step of a dense sheared packing, which it is after a fraction of a strain unit from the lattice).
+Writes a CSV (every run) and a figure (medians, and the cost per disk-step relative to n = 1000).
+    python3 bench/throughput_vs_n.py [--n 250 1000 4000 16000 64000] [--repeats 2] [--csv results/throughput_vs_n.csv]
+"""
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+from bench.dense_lattice import CELLS  # noqa: E402
+from bench.vs_lammps import ENGINES, run  # noqa: E402
+from common.run_io import atomic_write_csv  # noqa: E402
+
+DISK_STEPS = 2e7
+LABELS = {'yade': 'ours (lean 2D path)', 'yade-stock': 'YADE stock engines', 'lammps': 'LAMMPS pair granular',
+          'lammps-hooke': 'LAMMPS gran/hooke/history'}
+
+
+def prepare(n):
+    if (CELLS / f'cell_n{n}.json').exists():
+        return
+    strain = min(3.0, 3.0 * 4000 / n)
+    env = {**os.environ, 'OMP_NUM_THREADS': '1'}
+    out = subprocess.run([str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/prepare_cell.py', str(n), str(strain)],
+                         cwd=REPO, env=env, capture_output=True, text=True)
+    if out.returncode or not (CELLS / f'cell_n{n}.json').exists():
+        raise SystemExit(f'prepare_cell n={n} failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}')
+
+
+def figure(rows, ns, engines, path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    for e in engines:
+        med = [statistics.median(float(r['disk_steps_per_s']) for r in rows if r['engine'] == e and int(r['n']) == n)
+               for n in ns]
+        a.plot(ns, [m / 1e6 for m in med], 'o-', label=LABELS[e])
+        if 1000 in ns:
+            ref = med[ns.index(1000)]
+            b.plot(ns, [ref / m for m in med], 'o-', label=LABELS[e])
+    a.set(xscale='log', xlabel='n (disks)', ylabel='M disk-steps per CPU second', title='throughput, one core')
+    b.axhline(1.15, color='grey', ls=':', lw=1)
+    b.set(xscale='log', xlabel='n (disks)', ylabel='cost per disk-step / cost at n = 1000', title='linearity in n')
+    a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--n', type=int, nargs='+', default=[250, 1000, 4000, 16000, 64000])
+    ap.add_argument('--repeats', type=int, default=2)
+    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES))
+    ap.add_argument('--csv', default='results/throughput_vs_n.csv')
+    a = ap.parse_args()
+    rows = []
+    for n in a.n:
+        prepare(n)
+        steps = max(200, int(DISK_STEPS / n))
+        for rep in range(a.repeats):
+            for e in a.engines:
+                r = run(e, n, steps)
+                rows.append({**r, 'engine': e, 'n': n, 'steps': steps, 'repeat': rep})
+                print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
+    print('\nmedian M disk-steps per CPU second')
+    print('n      ' + ' '.join(f'{e:>13}' for e in a.engines))
+    for n in a.n:
+        print(f'{n:<6} ' + ' '.join(f"{statistics.median(float(r['disk_steps_per_s']) for r in rows if r['engine'] == e and r['n'] == n) / 1e6:>13.3f}"
+                                    for e in a.engines))
+    cols = sorted({k for r in rows for k in r})
+    atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
+    figure(rows, a.n, a.engines, Path(a.csv).with_suffix('.png'))
+
+
+if __name__ == '__main__':
+    main()
