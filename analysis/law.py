@@ -193,6 +193,20 @@ def fit_linear(x, y, err):
             'p_value': float(stats.chi2.sf(chi2, dof)) if dof > 0 else float('nan'), 'points': int(len(x))}
 
 
+LINEAR_P = 0.01  # a straight line is kept over the widest range of I whose fit has p >= LINEAR_P
+
+
+def linear_range(I, mu, err):
+    """The widest range I <= I_lin (from the smallest I, at least 3 points) over which mu*(I) is a straight line
+    within its errors (chi2 p-value >= LINEAR_P), and that fit; None when even the first 3 points are not."""
+    best = None
+    for m in range(3, len(I) + 1):
+        f = fit_linear(I[:m], mu[:m], err[:m])
+        if f['p_value'] >= LINEAR_P:
+            best = {**f, 'I_lin': float(I[m - 1])}
+    return best
+
+
 def law_table(runs, I_max=np.inf):
     """Per (kappa, eta), from the usable runs (steady and homogeneous) with I <= I_max: mu_s*, b from
     mu*(I), and nu_max, a from nu(I) = nu_max - a I."""
@@ -208,6 +222,13 @@ def law_table(runs, I_max=np.inf):
                     'nu_max': fn['intercept'], 'nu_max_err': fn['intercept_err'], 'a': -fn['slope'], 'a_err': fn['slope_err'],
                     'nu_chi2_per_dof': fn['chi2_per_dof'], 'points': fm['points'],
                     'I_min': float(mu[k][0].min()), 'I_max': float(mu[k][0].max())}
+        lin = linear_range(*mu[k])
+        table[k].update({'linear_I_max': lin['I_lin'] if lin else float('nan'),
+                         'linear_mu_s': lin['intercept'] if lin else float('nan'),
+                         'linear_mu_s_err': lin['intercept_err'] if lin else float('nan'),
+                         'linear_b': lin['slope'] if lin else float('nan'),
+                         'linear_b_err': lin['slope_err'] if lin else float('nan'),
+                         'linear_chi2_per_dof': lin['chi2_per_dof'] if lin else float('nan')})
     return table
 
 
@@ -263,7 +284,8 @@ def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf, poin
         atomic_write_text(json_path, json.dumps(doc, indent=2) + '\n')
     if csv_path:
         cols = ['mu_s', 'mu_s_err', 'b', 'b_err', 'mu_chi2_per_dof', 'mu_p_value', 'nu_max', 'nu_max_err', 'a', 'a_err',
-                'nu_chi2_per_dof', 'points', 'I_min', 'I_max']
+                'nu_chi2_per_dof', 'points', 'I_min', 'I_max', 'linear_I_max', 'linear_mu_s', 'linear_mu_s_err', 'linear_b',
+                'linear_b_err', 'linear_chi2_per_dof']
         atomic_write_csv(csv_path, ['kappa', 'eta'] + cols, [[k, eta] + [r[c] for c in cols] for (k, eta), r in table.items()])
     if points_path:
         atomic_write_csv(points_path, POINT_COLUMNS, [[row[c] for c in POINT_COLUMNS] for row in points_table(runs)])

@@ -38,11 +38,17 @@ def shear_section(runs, I_max):
              'its banding index (velocity profile over 1-strain windows against the imposed one) stays below 0.2. '
              f'Weighted least-squares fits over the steady, homogeneous runs with I ≤ {I_max:g} (scipy `curve_fit`, '
              'absolute errors).', '',
-             '| κ | η | μs* | b | χ²/dof | ν_max | a | points | I range |', '|---|---|---|---|---|---|---|---|---|']
+             'The last columns: the widest range from the smallest I over which μ*(I) is a straight line within its '
+             'errors (χ² p-value ≥ 0.01, at least 3 points) and the fit over it.', '',
+             '| κ | η | μs* | b | χ²/dof | ν_max | a | points | I range | linear for I ≤ | μs*, b there (χ²/dof) |',
+             '|---|---|---|---|---|---|---|---|---|---|---|']
     for (kap, eta), r in table.items():
+        lin = (f"{r['linear_I_max']:g} | {r['linear_mu_s']:.4f} ± {r['linear_mu_s_err']:.4f}, "
+               f"{r['linear_b']:.3f} ± {r['linear_b_err']:.3f} ({r['linear_chi2_per_dof']:.2f})"
+               if r['linear_I_max'] == r['linear_I_max'] else '– | –')
         lines.append(f"| {kap:g} | {eta:g} | {r['mu_s']:.4f} ± {r['mu_s_err']:.4f} | {r['b']:.3f} ± {r['b_err']:.3f} | "
                      f"{r['mu_chi2_per_dof']:.2f} | {r['nu_max']:.4f} ± {r['nu_max_err']:.4f} | {r['a']:.3f} ± {r['a_err']:.3f} | "
-                     f"{r['points']} | {r['I_min']:g}–{r['I_max']:g} |")
+                     f"{r['points']} | {r['I_min']:g}–{r['I_max']:g} | {lin} |")
     lines += ['', '| κ | η | I | μ* | ν | z | ⟨σyy⟩/P | averaged (strain) | stop | steady | banding | CPU (h) |',
               '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for row in points_table(runs):

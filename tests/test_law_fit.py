@@ -49,3 +49,16 @@ def test_replicas_combine_to_the_error_of_their_mean_and_catch_underestimated_bl
     mu = 0.5 + rng.normal(0, 0.06, 8)
     mean, err, factor = combine(mu, np.full(8, 0.02))
     assert factor > 2 and err > 1.5 * 0.02 / np.sqrt(8)
+
+
+def test_linear_range_stops_where_the_law_bends():
+    """mu* = 0.26 + 1.4 I up to I = 0.1, then bending down (as at eta = 0): the straight range ends at 0.1 and
+    its fit recovers the line; noise-free points with 0.003 errors."""
+    import numpy as np
+    from analysis.law import linear_range
+    I = np.array([0.01, 0.025, 0.05, 0.1, 0.2, 0.3])
+    mu = 0.26 + 1.4 * I - np.where(I > 0.1, 3.0 * (I - 0.1) ** 1, 0.0) * 0.5
+    fit = linear_range(I, mu, np.full(len(I), 0.003))
+    assert fit['I_lin'] == 0.1
+    assert abs(fit['intercept'] - 0.26) < 1e-6 and abs(fit['slope'] - 1.4) < 1e-6
+    assert linear_range(I[:3], np.array([0.3, 0.5, 0.3]), np.full(3, 0.003)) is None
