@@ -14,10 +14,12 @@ void LayerStressIntegrator::validate() const
 {
 	cohesive_tensile::require_range(thickness > 0 && std::isfinite(thickness), "LayerStressIntegrator", "thickness", thickness, "finite and > 0");
 	cohesive_tensile::require_range(layers >= 1, "LayerStressIntegrator", "layers", layers, ">= 1");
+	cohesive_tensile::require_range(every >= 1, "LayerStressIntegrator", "every", every, ">= 1");
 }
 
 void LayerStressIntegrator::action()
 {
+	if (scene->iter % every) return;
 	const size_t n = static_cast<size_t>(layers);
 	for (auto* v : { &sxxIntegral, &syyIntegral, &sxyIntegral })
 		if (v->size() != n) v->assign(n, 0);
@@ -48,7 +50,7 @@ void LayerStressIntegrator::action()
 		grains.push_back({ m, vx, vy, j });
 	}
 	// kinetic part: velocities relative to each layer's mean velocity
-	const Real dt = scene->dt;
+	const Real dt = scene->dt * every; // the weight of this sample
 	for (const Grain& g : grains) {
 		const int  j  = g.layer;
 		const Real vx = g.vx - momX[j] / mass[j], vy = g.vy - momY[j] / mass[j];

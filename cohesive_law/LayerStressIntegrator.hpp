@@ -24,7 +24,7 @@ public:
 	void postLoad(LayerStressIntegrator&) { validate(); }
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(LayerStressIntegrator, GlobalEngine,
-		"Adds, every step, the 2D stress of each horizontal layer times dt to running integrals (compression "
+		"Adds, every step (or every ``every`` steps), the 2D stress of each horizontal layer times dt to running integrals (compression "
 		"positive, not divided by the layer's area): the contact part $f_2 \\otimes \\ell_{12}$ of each contact, "
 		"shared among the layers its branch crosses in proportion to the branch height inside each, plus the "
 		"kinetic part $m v' \\otimes v'$ of each dynamic body, $v'$ relative to its layer's mass-weighted mean "
@@ -34,6 +34,7 @@ public:
 		((Real, origin, 0, , "Height of the bottom of layer 0."))
 		((Real, thickness, 1, Attr::triggerPostLoad, "Thickness of a layer, > 0."))
 		((int, layers, 1, Attr::triggerPostLoad, "Number of layers, >= 1."))
+		((int, every, 1, Attr::triggerPostLoad, "Add the stress at the steps that are multiples of ``every``, each sample weighted by ``every`` dt (>= 1; 1: every step, the exact time integral). The contact forces change over a collision time, some 50 steps, so a sample every few steps gives the same averages at a fraction of the cost."))
 		((std::vector<Real>, sxxIntegral, , Attr::readonly, "$\\int \\sum \\sigma_{xx} \\, dt$ per layer (force x length x time)."))
 		((std::vector<Real>, syyIntegral, , Attr::readonly, "$\\int \\sum \\sigma_{yy} \\, dt$ per layer."))
 		((std::vector<Real>, sxyIntegral, , Attr::readonly, "$\\int \\sum \\sigma_{xy} \\, dt$ per layer (force on 2 along x times branch along y, plus $m v'_x v'_y$)."))

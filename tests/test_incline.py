@@ -31,6 +31,18 @@ def test_layer_stresses_balance_the_momentum_of_a_short_flow(tmp_path):
     assert summary['bulk_momentum_balance']['shear'] == pytest.approx(1.0, abs=0.01)
 
 
+def test_layer_stress_sampled_every_ten_steps_matches_the_exact_integral(tmp_path):
+    """The stress sampler only watches: with stress_every = 1 and 10 the trajectories are the same, and the
+    time-averaged layer stresses differ only by the sampling, within 1 % of the base stress over 20 time units
+    (measured 0.1-0.2 % over 4.7 time units of an H = 15 flow)."""
+    _, every = run_incline(tmp_path / 'every1', theta=21, duration=40, transient=20, stress_every=1)
+    _, sampled = run_incline(tmp_path / 'every10', theta=21, duration=40, transient=20, stress_every=10)
+    np.testing.assert_array_equal(every['v'], sampled['v'])  # the same flow
+    for c in ('syy', 'sxy'):
+        assert np.abs(every[c] - sampled[c]).max() <= 0.01 * np.abs(every['syy']).max()
+    assert not np.array_equal(every['syy'], sampled['syy'])  # and the sampling did change what was measured
+
+
 def test_slope_below_stopping_angle_stops_and_rest_stress_is_exactly_hydrostatic(tmp_path):
     summary, prof = run_incline(tmp_path / 'stop', theta=12, duration=200, transient=40)
     assert summary['regime'] == 'stopped' and summary['time'] < 200

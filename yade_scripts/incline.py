@@ -77,7 +77,7 @@ def build():
         x += dk
     O.bodies.append([disk((c[0], base_top + 1.2 + c[1]), r, mat) for c, r in zip(centres, radii)])
     layers = int(math.ceil(1.5 * p['H'])) + 5
-    O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers)],
+    O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers, every=p['stress_every'])],
                                  lean=p['engines'] == 'lean')
     O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
 

@@ -16,6 +16,8 @@ PARAMETERS = {
     'duration': (600.0, lambda v: 0 < v <= 1e6, 'in (0, 1e6] (time, in sqrt(d/g))'),
     'transient': (300.0, lambda v: v >= 0, '>= 0 (time discarded before averaging)'),
     'record_time': (0.5, lambda v: 0 < v <= 100, 'in (0, 100]'),
+    'stress_every': (10, lambda v: v == int(v) and 1 <= v <= 1000, 'an integer in [1, 1000] (steps between samples of '
+                     'the layer stresses; 1 = every step; the contact forces change over a collision time, ~50 steps)'),
     'protocol': ('steady', lambda v: v in ('steady', 'ramp'), "'steady' or 'ramp'"),
     'ramp_rate': (0.02, lambda v: 0 < abs(v) <= 1, 'in [-1, 0) or (0, 1] degrees per unit time (ramp: > 0 lowers the slope '
                   'until the flow stops, < 0 raises it until the flow accelerates)'),
@@ -36,6 +38,7 @@ def check(params):
     if full['protocol'] == 'steady' and full['transient'] >= full['duration']:
         raise ValueError(f"incline: transient = {full['transient']} must be below duration = {full['duration']}")
     full['seed'] = int(full['seed'])
+    full['stress_every'] = int(full['stress_every'])
     return full
 
 

@@ -15,8 +15,8 @@ SUM_KEYS = ['disk_area', 'mass', 'mass_above_in_layer', 'momentum_x']
 STRESS_KEYS = ['sxx', 'syy', 'sxy']
 
 
-def layer_stress_engine(base_top, layers, layer=1.0):
-    return LayerStressIntegrator(origin=base_top, thickness=layer, layers=layers, label='layerStress')
+def layer_stress_engine(base_top, layers, layer=1.0, every=1):
+    return LayerStressIntegrator(origin=base_top, thickness=layer, layers=layers, every=every, label='layerStress')
 
 
 class InclineRecorder:
