@@ -66,7 +66,7 @@ SCENE_CASES = [
     (INCLINE, 'duration=600 transient=700', 'transient = 700'),
     (INCLINE, 'record_time=0', 'record_time = 0'),
     (INCLINE, 'stress_every=0', 'stress_every = 0'),
-    (INCLINE, 'stress_every=2.5', 'stress_every = 2.5'),
+    (INCLINE, 'stress_every=2.5', "stress_every = '2.5' is not an integer"),
     (INCLINE, 'kappa=1e8', 'kappa = '),
 ]
 MAKE_CASES = [
