@@ -1,6 +1,7 @@
 """Wall time of a campaign on C cores, on paper, from the measured cost of its finished runs.
 
     python3 -m analysis.cluster_estimate RUNS_DIR [RUNS_DIR ...] [--cores 2 64 512] [--min-steady-strain 2]
+                                         [--project KAPPA:ETA:I ...]   (points not yet run, projected)
 
 Each plane-shear run's CPU time splits into the set-up (packing and compression), the transient (up to
 the steady window's start) and the averaging (the rest). k seed replicas of a point, each run to the
@@ -35,6 +36,33 @@ def run_costs(root):
     return out
 
 
+def point_of(name):
+    """(kappa, eta, I) from a shear run's directory name .../k1e4/I0.05_eta30, or None."""
+    parts = Path(name).parts
+    if len(parts) < 2 or not parts[-2].startswith('k') or '_eta' not in parts[-1]:
+        return None
+    i, eta = parts[-1][1:].split('_eta')
+    return float(parts[-2][1:]), float(eta.split('_')[0]), float(i)
+
+
+def projected(runs, points):
+    """Runs for the points (kappa, eta, I) not among `runs`, their costs projected from the measured shear
+    runs: the CPU time per strain unit scales as 1 / (I dt) and the set-up's as 1 / dt, with dt ~ kappa^-1/2;
+    the transient and averaging strains are the medians of the measured ones."""
+    from statistics import median
+    measured = [(point_of(r[0]), r) for r in runs if point_of(r[0]) and r[4] > 0]
+    if not measured:
+        raise SystemExit('cluster_estimate: --project needs finished shear runs to scale from')
+    per_strain = median(r[3] / r[4] * I / kappa ** 0.5 for (kappa, _, I), r in measured)  # at I = 1, kappa = 1
+    setup = median(r[1] / kappa ** 0.5 for (kappa, _, _), r in measured)
+    averaging = median(r[4] for _, r in measured)
+    transient = median(r[2] / r[3] * r[4] for _, r in measured)  # strain: the cost is linear in it
+    done = {pt for pt, _ in measured}
+    return [(f'projected k{kappa:g}/I{I:g}_eta{eta:g}', setup * kappa ** 0.5, per_strain * kappa ** 0.5 / I * transient,
+             per_strain * kappa ** 0.5 / I * averaging, averaging)
+            for kappa, eta, I in points if (kappa, eta, I) not in done]
+
+
 def replica_time(run, k, min_strain):
     _, setup, transient, averaging, strain = run
     k = min(k, max(1, int(strain // min_strain)))
@@ -65,14 +93,21 @@ def main(argv=None):
     ap.add_argument('roots', nargs='+')
     ap.add_argument('--cores', type=int, nargs='+', default=[2, 64, 512])
     ap.add_argument('--min-steady-strain', type=float, default=2.0)
+    ap.add_argument('--project', nargs='+', metavar='KAPPA:ETA:I',
+                    help='points of a campaign (as the Makefile\'s SHEAR_POINTS): those not finished are added with '
+                         'costs projected from the finished ones')
     ap.add_argument('--json')
     a = ap.parse_args(argv)
     runs = [r for root in a.roots for r in run_costs(root)]
     if not runs:
         raise SystemExit(f'cluster_estimate: no finished run under {a.roots}')
+    if a.project:
+        extra = projected(runs, [tuple(float(v) for v in p.split(':')) for p in a.project])
+        print(f'{len(runs)} runs measured, {len(extra)} projected')
+        runs += extra
     total = sum(r[1] + r[2] + r[3] for r in runs)
     slow = sorted(runs, key=lambda r: -(r[1] + r[2] + r[3]))[:5]
-    print(f'{len(runs)} finished runs, {total / 3600:.2f} core-hours in all; the slowest:')
+    print(f'{len(runs)} runs, {total / 3600:.2f} core-hours in all; the slowest:')
     for r in slow:
         print(f'  {r[0]}: {(r[1] + r[2] + r[3]) / 3600:.2f} h (set-up {r[1] / 60:.1f} min, transient {r[2] / 60:.1f} min, '
               f'averaging {r[3] / 60:.1f} min over {r[4]:.0f} strain)')

@@ -36,3 +36,12 @@ def test_costs_are_read_from_a_run_directory(tmp_path):
     [(name, setup, transient, averaging, strain)] = run_costs(tmp_path)
     assert name == 'shear/k1e4/I0.1_eta0'
     assert (setup, transient, averaging, strain) == pytest.approx((20.0, 45.0, 135.0, 6.0))
+
+
+def test_points_not_run_are_projected_as_one_over_I_dt():
+    from analysis.cluster_estimate import projected
+    runs = [('shear/k1e4/I0.1_eta0', 10.0, 100.0, 300.0, 6.0)]  # 50 s per strain at I = 0.1, kappa = 1e4; 2 strain of transient
+    [(name, setup, transient, averaging, strain)] = projected(runs, [(1e4, 0.0, 0.1), (1e6, 10.0, 0.01)])
+    assert name == 'projected k1e+06/I0.01_eta10'
+    # 10x the steps per strain from I, 10x from dt ~ kappa^-1/2: 5000 s per strain
+    assert (setup, transient, averaging, strain) == pytest.approx((100.0, 2 * 5000.0, 6 * 5000.0, 6.0))
