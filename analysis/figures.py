@@ -181,31 +181,35 @@ def fig2cf(table, incline, out_dir, kappa=1e4):
 
 
 def fig3(incline, out_dir, ramp_slopes=2):
-    """Steady runs (solid) and, for each ramp, `ramp_slopes` of its windows spread over the ramp (broken)."""
-    fig, (ax_v, ax_i) = plt.subplots(1, 2, figsize=(9, 4.2))
+    """One column per Bond number: v(y) above, I(y) below; steady runs solid, and for each ramp `ramp_slopes`
+    of its windows spread over the ramp (broken)."""
     bonds = sorted({s['params']['Bo'] for s, _ in incline})
-    col = colours(bonds)
+    fig, axes = plt.subplots(2, len(bonds), figsize=(3.4 * len(bonds), 6.4), squeeze=False, sharey='col')
     styles = ['-', '--', ':', '-.']
     kappas = {s['params']['kappa'] for s, _ in incline}  # named in the legend when runs differ in stiffness
     for s, profs in sorted(incline, key=lambda t: (t[0]['params']['Bo'], t[0]['params']['protocol'] == 'ramp')):
+        column = bonds.index(s['params']['Bo'])
+        ax_v, ax_i = axes[0, column], axes[1, column]
         flowing = [(th, p) for th, p in sorted(profs.items(), reverse=True) if np.nanmax(np.abs(p['v'])) > 1e-2]
         ramp = s['params']['protocol'] == 'ramp'
         if ramp:  # the first and the last flowing windows (and between, if asked)
             flowing = [flowing[int(round(j))] for j in np.linspace(0, len(flowing) - 1, ramp_slopes)] if flowing else []
         for k, (th, prof) in enumerate(flowing):
             inside = prof['y'] < surface_of(prof)
-            label = (f"Bo = {s['params']['Bo']:g}, θ = {th:g}°" + (' (ramp)' if ramp else '')
+            label = (f"θ = {th:g}°" + (f" (ramp {s['params']['ramp_rate']:g}°/t)" if ramp else ' (steady)')
                      + (f", κ = {s['params']['kappa']:g}" if len(kappas) > 1 else ''))
             style = styles[1 + k % 3] if ramp else styles[0]
-            width = 1.5 if s['params']['kappa'] == min(kappas) else 3.0  # thick: the stiffer runs
-            ax_v.plot(prof['v'][inside], prof['y'][inside], style, lw=width, color=col[s['params']['Bo']], label=label)
-            ax_i.plot(prof['I'][inside], prof['y'][inside], style, lw=width, color=col[s['params']['Bo']])
-    ax_v.set_xlabel('velocity v(y) / √(g d)')
-    ax_i.set_xlabel('inertial number I(y)')
-    for ax in (ax_v, ax_i):
-        ax.set_ylabel('height above the base y / d')
-    ax_i.set_xlim(0, 0.5)
-    ax_v.legend(fontsize=7)
+            width = 1.5 if s['params']['kappa'] == min(kappas) else 2.5  # thick: the stiffer runs
+            line, = ax_v.plot(prof['v'][inside], prof['y'][inside], style, lw=width, label=label)
+            ax_i.plot(prof['I'][inside], prof['y'][inside], style, lw=width, color=line.get_color())
+    for column, bo in enumerate(bonds):
+        axes[0, column].set_title(f'Bo_g = {bo:g}' + (f', κ = {min(kappas):g}' if len(kappas) == 1 else ''))
+        axes[0, column].set_xlabel('v(y) / √(g d)')
+        axes[1, column].set_xlabel('I(y)')
+        axes[1, column].set_xlim(0, 0.5)
+        axes[0, column].legend(fontsize=7)
+    for row in axes:
+        row[0].set_ylabel('height above the base y / d')
     return save(fig, out_dir, 'fig3_incline')
 
 
