@@ -7,6 +7,7 @@ hits them alike; each run does about DISK_STEPS disk-steps. A cell is prepared o
 a step of a dense sheared packing, which it is after a fraction of a strain unit from the lattice).
 Writes a CSV (every run) and a figure (medians, and the cost per disk-step relative to n = 1000).
     python3 bench/throughput_vs_n.py [--n 250 1000 4000 16000 64000] [--repeats 2] [--csv results/throughput_vs_n.csv]
+    python3 bench/throughput_vs_n.py --from-log LOG [--csv ...]   (the CSV and figure from a run's printed lines)
 """
 import argparse
 import os
@@ -38,6 +39,7 @@ def prepare(n):
 
 
 def figure(rows, ns, engines, path):
+    """Medians per engine and n, and the cost per disk-step relative to n = 1000; written atomically."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -54,7 +56,10 @@ def figure(rows, ns, engines, path):
     b.set(xscale='log', xlabel='n (disks)', ylabel='cost per disk-step / cost at n = 1000', title='linearity in n')
     a.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    tmp = path.with_name(path.stem + '.tmp.png')
+    fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    os.replace(tmp, path)
 
 
 def main():
@@ -63,8 +68,20 @@ def main():
     ap.add_argument('--repeats', type=int, default=2)
     ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES))
     ap.add_argument('--csv', default='results/throughput_vs_n.csv')
+    ap.add_argument('--from-log', help='rebuild the CSV and the figure from the lines a run printed')
     a = ap.parse_args()
-    rows = []
+    if a.from_log:
+        rows = [dict(kv.split('=', 1) for kv in line.split()) for line in Path(a.from_log).read_text().splitlines()
+                if line.startswith('engine=')]
+        for r in rows:
+            r['n'] = int(r['n'])
+        ns = sorted({r['n'] for r in rows if all(any(q['n'] == r['n'] and q['engine'] == e for q in rows) for e in a.engines)})
+        rows = [r for r in rows if r['n'] in ns]
+        cols = sorted({k for r in rows for k in r})
+        atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
+        figure(rows, ns, a.engines, Path(a.csv).with_suffix('.png'))
+        return
+    rows, done = [], []
     for n in a.n:
         prepare(n)
         steps = max(200, int(DISK_STEPS / n))
@@ -73,14 +90,15 @@ def main():
                 r = run(e, n, steps)
                 rows.append({**r, 'engine': e, 'n': n, 'steps': steps, 'repeat': rep})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
+        done.append(n)  # the CSV and the figure after each n: a long sweep stopped keeps what it measured
+        cols = sorted({k for r in rows for k in r})
+        atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
+        figure(rows, done, a.engines, Path(a.csv).with_suffix('.png'))
     print('\nmedian M disk-steps per CPU second')
     print('n      ' + ' '.join(f'{e:>13}' for e in a.engines))
     for n in a.n:
         print(f'{n:<6} ' + ' '.join(f"{statistics.median(float(r['disk_steps_per_s']) for r in rows if r['engine'] == e and r['n'] == n) / 1e6:>13.3f}"
                                     for e in a.engines))
-    cols = sorted({k for r in rows for k in r})
-    atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
-    figure(rows, a.n, a.engines, Path(a.csv).with_suffix('.png'))
 
 
 if __name__ == '__main__':
