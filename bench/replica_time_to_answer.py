@@ -1,0 +1,60 @@
+"""When k seed replicas of one plane-shear point, run side by side, first know mu* to +-TARGET together.
+
+    python3 bench/replica_time_to_answer.py TARGET RUN_DIR [RUN_DIR ...]
+
+At each strain s that every replica's series reaches (one row per record), each replica gives mu* and its
+block error over its own steady window up to s (the adaptive stop's rule, common.steady); the replicas
+combine as the inverse-variance mean, error 1 / sqrt(sum 1 / err_i^2). Prints the first s at which the
+combined error is at most TARGET, the steps per replica to get there and their CPU time (the run's CPU
+time per step, from cost.json, times those steps): run side by side, one core each, the wall time is
+the largest of them. With one RUN_DIR, the same for a single run.
+"""
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from common.steady import shear_target_reached  # noqa: E402
+
+COLUMNS = ('strain', 'time', 'iter', 'int_sxy', 'int_syy', 'nu')
+
+
+def load(run):
+    data = np.genfromtxt(Path(run) / 'timeseries.csv', delimiter=',', names=True)
+    cost = json.loads((Path(run) / 'cost.json').read_text())
+    return {c: data[c] for c in COLUMNS}, cost['cpu_s'] / cost['steps']
+
+
+def error_at(series, strain, min_strain=1.0):
+    """(mu*, err) from the rows up to `strain`, over the steady window the stop rule finds there."""
+    keep = series['strain'] <= strain
+    part = {c: v[keep] for c, v in series.items()}
+    _, f, _ = shear_target_reached(part, min_strain, np.inf)
+    return (f['mean'], f['err']) if f else (np.nan, np.inf)
+
+
+def main():
+    target, runs = float(sys.argv[1]), sys.argv[2:]
+    loaded = [load(r) for r in runs]
+    end = min(s['strain'][-1] for s, _ in loaded)
+    grid = [s for s in loaded[0][0]['strain'] if s <= end][::10]  # every 10th record: errors change slowly
+    for s in grid:
+        values = [error_at(series, s) for series, _ in loaded]
+        w = np.array([1 / e ** 2 for _, e in values])  # 0 for a replica with no steady window yet
+        err = 1 / np.sqrt(w.sum()) if w.sum() > 0 else np.inf
+        if err <= target:
+            mu = float(np.sum(w * np.array([m for m, _ in values])) / w.sum())
+            steps = [int(np.interp(s, series['strain'], series['iter'])) for series, _ in loaded]
+            cpu = [n * per_step for n, (_, per_step) in zip(steps, loaded)]
+            print(f'RESULT replicas={len(runs)} target={target} reached_at_strain={s:.1f} mu={mu:.4f} err={err:.5f} '
+                  f"steps={','.join(map(str, steps))} cpu_s={','.join(f'{c:.0f}' for c in cpu)} wall_s={max(cpu):.0f}")
+            return
+    values = [error_at(series, end) for series, _ in loaded]
+    err = 1 / np.sqrt(sum(1 / e ** 2 for _, e in values))
+    print(f'RESULT replicas={len(runs)} target={target} not_reached: at strain {end:.1f} the combined error is {err:.5f}')
+
+
+if __name__ == '__main__':
+    main()
