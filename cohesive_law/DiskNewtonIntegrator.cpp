@@ -6,6 +6,7 @@
 #include <core/State.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -48,10 +49,19 @@ void DiskNewtonIntegrator::action()
 	const bool     kick = periodic && homo;
 	const Matrix3r dV   = cell.velGrad - prevVelGrad;
 	const Real     dSpinZ = -0.5 * (dV(0, 1) - dV(1, 0)); // z of the spin change of the mean flow
-	if (periodic && !std::isnan(prevCellSize[0]) && prevCellSize != cell.getSize())
+	// When must the collider run again? It works in unsheared coordinates (Bo1_Sphere_Aabb boxes
+	// cell->unshearPt(pos)), where with homoDeform = 1 the cell's affine deformation moves the bodies and the images
+	// of their neighbours alike: what the skew changes is each box's enlargement for the sheared geometry,
+	// 0.5 r (1/cos - 1) on the two other axes per skew cosine. Its growth since the boxes were made is taken from
+	// every body's sweep length below. (A flip invalidates the collider by itself.) Other cells: NewtonIntegrator's
+	// rule, the rate of change of the column lengths as a velocity.
+	const bool affine = periodic && homo == 1;
+	if (periodic && !affine && !std::isnan(prevCellSize[0]) && prevCellSize != cell.getSize())
 		maxVelocitySq = (prevCellSize - cell.getSize()).squaredNorm() / (dt * dt);
 	else
 		maxVelocitySq = 0;
+	Real skewGrowth = 0; // the largest growth of a box's enlargement per unit half-width, since the boxes were made
+	bool boxesSeen  = false;
 
 	constexpr unsigned                   disk   = State::DOF_Z | State::DOF_RX | State::DOF_RY;
 	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
@@ -93,9 +103,25 @@ void DiskNewtonIntegrator::action()
 			q            = Quaternionr(k * w, k * x, k * y, k * z);
 		}
 		if (b->bound) { // how far the body is from where the collider last saw it, in units of its sweep length
-			const Vector3r& ref  = b->bound->refPos;
+			const Bound& bound = *b->bound;
+			if (affine && !boxesSeen) { // the boxes are made for all bodies at once, by the collider before this engine
+				boxesSeen = true;
+				const Vector3r& cos = cell.getCos();
+				if (bound.lastUpdateIter == scene->iter) cosAtBoxes = cos;
+				if (std::isnan(cosAtBoxes[0])) skewGrowth = std::numeric_limits<Real>::infinity(); // run it: boxes of unknown age
+				else
+					for (int axis = 0; axis < 3; axis++) { // axis gets 0.5 (1/cos - 1) from the two skew cosines that are not its own
+						const int  i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
+						const Real g  = 0.5 * (1 / cos[i1] - 1 / cosAtBoxes[i1] + 1 / cos[i2] - 1 / cosAtBoxes[i2]);
+						skewGrowth    = math::max(skewGrowth, g);
+					}
+			}
+			const Vector3r& ref  = bound.refPos;
 			const Real      disp = math::max(math::abs(pos[0] - ref[0]), math::max(math::abs(pos[1] - ref[1]), math::abs(pos[2] - ref[2])));
-			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < b->bound->sweepLength) ? Real(0.5) : Real(2));
+			// the box's half-width (radius and skew enlargement, without the sweep) bounds the radius from above
+			const Real margin = skewGrowth > 0 ? bound.sweepLength - skewGrowth * (0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength)
+			                                   : bound.sweepLength;
+			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < margin) ? Real(0.5) : Real(2));
 		}
 	}
 	maxVelocitySq = math::max(maxVelocitySq, maxDisplacementFlag);

@@ -8,6 +8,9 @@
 namespace yade {
 
 class DiskNewtonIntegrator : public NewtonIntegrator {
+	// Cell::getCos() when the collider last made the bodies' boxes (NaN: not known, e.g. after a load; not saved)
+	Vector3r cosAtBoxes = Vector3r::Constant(std::numeric_limits<Real>::quiet_NaN());
+
 public:
 	void action() override;
 	// clang-format off
@@ -15,7 +18,11 @@ public:
 		"NewtonIntegrator for 2D disks: the same leapfrog steps as NewtonIntegrator (velocity kick of a changing "
 		"``Cell.velGrad`` with ``homoDeform = 1``, gravity, spin of the mean flow) for bodies whose blocked DOFs are "
 		"'zXY' (free disks) or all (fixed bodies), tested step by step against it. Refuses damping, clumps, energy "
-		"tracking and a deforming cell with homoDeform > 1 with an error, rather than integrating them wrongly."
+		"tracking and a deforming cell with homoDeform > 1 with an error, rather than integrating them wrongly. In a "
+		"periodic cell with homoDeform = 1 it asks the collider to run when a body's displacement, plus the growth of its "
+		"box's enlargement for the cell's skew since the boxes were made, reaches its sweep length; NewtonIntegrator's "
+		"rule (the rate of change of the cell's column lengths, compared with 1) ran the collider every step once "
+		"|shear rate x tilt| >= 1."
 	);
 	// clang-format on
 };

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 STEPS = 2000
@@ -76,3 +77,18 @@ def test_lean_loops_prefetch_the_bodies_in_the_built_plugin(action, least):
     body = re.search(rf'<yade::{action}::action\(\)>:\n(.*?)\n\n', code, re.S)
     assert body, f'{action}::action is not in {plugin}'
     assert len(re.findall(r'\bprefetcht0\b', body.group(1))) >= least
+
+
+def test_collider_in_a_tilted_cell_runs_far_less_and_misses_no_contact(scene):
+    """Where shear rate x tilt >= 1 (NewtonIntegrator's rule ran the collider every step there), the lean
+    integrator asks for it only when a body's displacement plus the growth of its box's skew enlargement
+    reaches its sweep length. Against the collider run every step (no Verlet distance), over 3000 steps of a
+    cell sheared at 0.3 with a tilt of 0.4 to 1.2 L: the same contacts (the pairs found overlapping by brute
+    force but not in contact are the same few, those that touch during the step's motion) and the same
+    trajectory to round-off, which a missed contact would change at once."""
+    lean = scene('tilted_collider.py', {'steps': 3000})
+    reference = scene('tilted_collider.py', {'steps': 3000, 'every_step': True})
+    assert reference['collider_runs'] == 3000 and lean['min_rate_tilt'] >= 0.9
+    assert lean['collider_runs'] < 0.2 * 3000
+    assert lean['missing'] == reference['missing'] and lean['mean_contacts'] == reference['mean_contacts']
+    assert np.abs(np.array(lean['positions']) - np.array(reference['positions'])).max() < 1e-8
