@@ -31,6 +31,7 @@ def test_layer_stresses_balance_the_momentum_of_a_short_flow(tmp_path):
     assert summary['bulk_momentum_balance']['shear'] == pytest.approx(1.0, abs=0.01)
 
 
+@pytest.mark.slow
 def test_layer_stress_sampled_every_ten_steps_matches_the_exact_integral(tmp_path):
     """The stress sampler only watches: with stress_every = 1 and 10 the trajectories are the same, and the
     time-averaged layer stresses differ only by the sampling, within 1 % of the base stress over 20 time units
