@@ -1,6 +1,6 @@
 """When k seed replicas of one plane-shear point, run side by side, first know mu* to +-TARGET together.
 
-    python3 bench/replica_time_to_answer.py TARGET RUN_DIR [RUN_DIR ...]
+    python3 bench/replica_time_to_answer.py TARGET RUN_DIR [RUN_DIR ...] [--from STRAIN]   (scan from STRAIN on)
 
 At each strain s that every replica's series reaches (one row per record), each replica gives mu* and its
 block error over its own steady window up to s (the adaptive stop's rule, common.steady); the replicas
@@ -36,10 +36,13 @@ def error_at(series, strain, min_strain=1.0):
 
 
 def main():
-    target, runs = float(sys.argv[1]), sys.argv[2:]
+    args = sys.argv[2:]
+    start = float(args[args.index('--from') + 1]) if '--from' in args else 0.0
+    runs = [a for k, a in enumerate(args) if a != '--from' and (k == 0 or args[k - 1] != '--from')]
+    target = float(sys.argv[1])
     loaded = [load(r) for r in runs]
     end = min(s['strain'][-1] for s, _ in loaded)
-    grid = [s for s in loaded[0][0]['strain'] if s <= end][::10]  # every 10th record: errors change slowly
+    grid = [s for s in loaded[0][0]['strain'] if start <= s <= end][::10]  # every 10th record: errors change slowly
     for s in grid:
         values = [error_at(series, s) for series, _ in loaded]
         w = np.array([1 / e ** 2 for _, e in values])  # 0 for a replica with no steady window yet
