@@ -4,7 +4,8 @@
 
 At each strain s that every replica's series reaches (one row per record), each replica gives mu* and its
 block error over its own steady window up to s (the adaptive stop's rule, common.steady); the replicas
-combine as the inverse-variance mean, error 1 / sqrt(sum 1 / err_i^2). Prints the first s at which the
+combine as the inverse-variance mean, error 1 / sqrt(sum 1 / err_i^2); a replica that stopped earlier (at
+its own target) counts with its final value. Prints the first s at which the
 combined error is at most TARGET, the steps per replica to get there and their CPU time (the run's CPU
 time per step, from cost.json, times those steps): run side by side, one core each, the wall time is
 the largest of them. With one RUN_DIR, the same for a single run.
@@ -41,15 +42,16 @@ def main():
     runs = [a for k, a in enumerate(args) if a != '--from' and (k == 0 or args[k - 1] != '--from')]
     target = float(sys.argv[1])
     loaded = [load(r) for r in runs]
-    end = min(s['strain'][-1] for s, _ in loaded)
-    grid = [s for s in loaded[0][0]['strain'] if start <= s <= end][::10]  # every 10th record: errors change slowly
+    end = max(s['strain'][-1] for s, _ in loaded)  # a replica that stopped at its own target counts as it ended
+    longest = max(loaded, key=lambda r: r[0]['strain'][-1])[0]['strain']
+    grid = [s for s in longest if start <= s <= end][::10]  # every 10th record: errors change slowly
     for s in grid:
         values = [error_at(series, s) for series, _ in loaded]
         w = np.array([1 / e ** 2 for _, e in values])  # 0 for a replica with no steady window yet
         err = 1 / np.sqrt(w.sum()) if w.sum() > 0 else np.inf
         if err <= target:
             mu = float(np.sum(w * np.array([m for m, _ in values])) / w.sum())
-            steps = [int(np.interp(s, series['strain'], series['iter'])) for series, _ in loaded]
+            steps = [int(np.interp(min(s, series['strain'][-1]), series['strain'], series['iter'])) for series, _ in loaded]
             cpu = [n * per_step for n, (_, per_step) in zip(steps, loaded)]
             print(f'RESULT replicas={len(runs)} target={target} reached_at_strain={s:.1f} mu={mu:.4f} err={err:.5f} '
                   f"steps={','.join(map(str, steps))} cpu_s={','.join(f'{c:.0f}' for c in cpu)} wall_s={max(cpu):.0f}")
