@@ -30,6 +30,24 @@ namespace {
 	}
 }
 
+Real DiskNewtonIntegrator::skewGrowthSinceBoxes(const Cell& cell)
+{
+	// the boxes are made for all bodies at once, by the collider before this engine: the first bounded body tells when
+	const Vector3r& cos = cell.getCos();
+	for (const auto& b : scene->bodies->body)
+		if (b && b->bound) {
+			if (b->bound->lastUpdateIter == scene->iter) cosAtBoxes = cos;
+			break;
+		}
+	if (std::isnan(cosAtBoxes[0])) return std::numeric_limits<Real>::infinity(); // boxes of unknown age: run the collider
+	Real growth = 0;
+	for (int axis = 0; axis < 3; axis++) { // an axis gets 0.5 (1/cos - 1) from each of the two skew cosines not its own
+		const int i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
+		growth       = math::max(growth, Real(0.5 * (1 / cos[i1] - 1 / cosAtBoxes[i1] + 1 / cos[i2] - 1 / cosAtBoxes[i2])));
+	}
+	return growth;
+}
+
 void DiskNewtonIntegrator::action()
 {
 	if (damping != 0) throw std::runtime_error("DiskNewtonIntegrator: damping must be 0 (use NewtonIntegrator for numerical damping).");
@@ -60,8 +78,7 @@ void DiskNewtonIntegrator::action()
 		maxVelocitySq = (prevCellSize - cell.getSize()).squaredNorm() / (dt * dt);
 	else
 		maxVelocitySq = 0;
-	Real skewGrowth = 0; // the largest growth of a box's enlargement per unit half-width, since the boxes were made
-	bool boxesSeen  = false;
+	const Real skewGrowth = affine ? skewGrowthSinceBoxes(cell) : 0;
 
 	constexpr unsigned                   disk   = State::DOF_Z | State::DOF_RX | State::DOF_RY;
 	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
@@ -103,20 +120,8 @@ void DiskNewtonIntegrator::action()
 			q            = Quaternionr(k * w, k * x, k * y, k * z);
 		}
 		if (b->bound) { // how far the body is from where the collider last saw it, in units of its sweep length
-			const Bound& bound = *b->bound;
-			if (affine && !boxesSeen) { // the boxes are made for all bodies at once, by the collider before this engine
-				boxesSeen = true;
-				const Vector3r& cos = cell.getCos();
-				if (bound.lastUpdateIter == scene->iter) cosAtBoxes = cos;
-				if (std::isnan(cosAtBoxes[0])) skewGrowth = std::numeric_limits<Real>::infinity(); // run it: boxes of unknown age
-				else
-					for (int axis = 0; axis < 3; axis++) { // axis gets 0.5 (1/cos - 1) from the two skew cosines that are not its own
-						const int  i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
-						const Real g  = 0.5 * (1 / cos[i1] - 1 / cosAtBoxes[i1] + 1 / cos[i2] - 1 / cosAtBoxes[i2]);
-						skewGrowth    = math::max(skewGrowth, g);
-					}
-			}
-			const Vector3r& ref  = bound.refPos;
+			const Bound&    bound = *b->bound;
+			const Vector3r& ref   = bound.refPos;
 			const Real      disp = math::max(math::abs(pos[0] - ref[0]), math::max(math::abs(pos[1] - ref[1]), math::abs(pos[2] - ref[2])));
 			// the box's half-width (radius and skew enlargement, without the sweep) bounds the radius from above
 			const Real margin = skewGrowth > 0 ? bound.sweepLength - skewGrowth * (0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength)

@@ -10,6 +10,8 @@ namespace yade {
 class DiskNewtonIntegrator : public NewtonIntegrator {
 	// Cell::getCos() when the collider last made the bodies' boxes (NaN: not known, e.g. after a load; not saved)
 	Vector3r cosAtBoxes = Vector3r::Constant(std::numeric_limits<Real>::quiet_NaN());
+	// the largest growth, per unit half-width, of a box's enlargement for the cell's skew since the boxes were made
+	Real skewGrowthSinceBoxes(const Cell& cell);
 
 public:
 	void action() override;
