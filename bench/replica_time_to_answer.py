@@ -4,8 +4,9 @@
 
 At each strain s that every replica's series reaches (one row per record), each replica gives mu* and its
 block error over its own steady window up to s (the adaptive stop's rule, common.steady); the replicas
-combine as the inverse-variance mean, error 1 / sqrt(sum 1 / err_i^2); a replica that stopped earlier (at
-its own target) counts with its final value. Prints the first s at which the
+combine as the analysis combines them (analysis.law.combine: the inverse-variance mean, and the larger of
+the block error and the scatter between replicas); a replica that stopped earlier (at its own target)
+counts with its final value. Prints the first s at which the
 combined error is at most TARGET, the steps per replica to get there and their CPU time (the run's CPU
 time per step, from cost.json, times those steps): run side by side, one core each, the wall time is
 the largest of them. With one RUN_DIR, the same for a single run.
@@ -17,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from analysis.law import combine  # noqa: E402
 from common.steady import shear_target_reached  # noqa: E402
 
 COLUMNS = ('strain', 'time', 'iter', 'int_sxy', 'int_syy', 'nu')
@@ -47,19 +49,16 @@ def main():
     grid = [s for s in longest if start <= s <= end][::10]  # every 10th record: errors change slowly
     for s in grid:
         values = [error_at(series, s) for series, _ in loaded]
-        w = np.array([1 / e ** 2 for _, e in values])  # 0 for a replica with no steady window yet
-        err = 1 / np.sqrt(w.sum()) if w.sum() > 0 else np.inf
+        if any(not np.isfinite(e) for _, e in values):
+            continue  # a replica has no steady window yet
+        mu, err = combine([m for m, _ in values], [e for _, e in values])[:2] if len(values) > 1 else values[0]
         if err <= target:
-            mu = float(np.sum(w * np.array([m for m, _ in values])) / w.sum())
             steps = [int(np.interp(min(s, series['strain'][-1]), series['strain'], series['iter'])) for series, _ in loaded]
             cpu = [n * per_step for n, (_, per_step) in zip(steps, loaded)]
             print(f'RESULT replicas={len(runs)} target={target} reached_at_strain={s:.1f} mu={mu:.4f} err={err:.5f} '
                   f"steps={','.join(map(str, steps))} cpu_s={','.join(f'{c:.0f}' for c in cpu)} wall_s={max(cpu):.0f}")
             return
-    values = [error_at(series, end) for series, _ in loaded]
-    err = 1 / np.sqrt(sum(1 / e ** 2 for _, e in values))
-    print(f'RESULT replicas={len(runs)} target={target} not_reached: at strain {end:.1f} the combined error is {err:.5f}')
-
+    print(f'RESULT replicas={len(runs)} target={target} not_reached by strain {end:.1f}')
 
 if __name__ == '__main__':
     main()
