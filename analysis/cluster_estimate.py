@@ -18,8 +18,9 @@ from pathlib import Path
 
 
 def run_costs(root):
-    """[(name, setup_s, transient_s, averaging_s, averaging_strain)] of every finished run under root; an
-    incline run has only a set-up cost (the whole run) and no averaging to split."""
+    """[(name, setup_s, transient_s, averaging_s, averaging_strain, point)] of every finished run under root;
+    point: (kappa, eta, I) of a shear run, from its parameters. An incline run has only a set-up cost (the
+    whole run), no averaging to split and no point."""
     out = []
     for p in sorted(Path(root).rglob('summary.json')):
         s = json.loads(p.read_text())
@@ -27,22 +28,14 @@ def run_costs(root):
         total = json.loads(cost.read_text())['cpu_s'] if cost.exists() else s.get('cpu_time_s', s.get('wall_time_s', 0))
         name = str(p.parent.relative_to(root))
         if 'shear_steps' not in s:  # an incline run
-            out.append((name, total, 0.0, 0.0, 0.0))
+            out.append((name, total, 0.0, 0.0, 0.0, None))
             continue
         shear = s.get('cpu_time_shear_s', total) * total / max(s.get('cpu_time_s', total), 1e-9)
         start, end = s['steady_window']['from_strain'], s['strain_reached']
         transient = shear * start / end
-        out.append((name, total - shear, transient, shear - transient, end - start))
+        p_ = s['params']
+        out.append((name, total - shear, transient, shear - transient, end - start, (p_['kappa'], p_['eta'], p_['I'])))
     return out
-
-
-def point_of(name):
-    """(kappa, eta, I) from a shear run's directory name .../k1e4/I0.05_eta30, or None."""
-    parts = Path(name).parts
-    if len(parts) < 2 or not parts[-2].startswith('k') or '_eta' not in parts[-1]:
-        return None
-    i, eta = parts[-1][1:].split('_eta')
-    return float(parts[-2][1:]), float(eta.split('_')[0]), float(i)
 
 
 def projected(runs, points):
@@ -50,7 +43,7 @@ def projected(runs, points):
     runs: the CPU time per strain unit scales as 1 / (I dt) and the set-up's as 1 / dt, with dt ~ kappa^-1/2;
     the transient and averaging strains are the medians of the measured ones."""
     from statistics import median
-    measured = [(point_of(r[0]), r) for r in runs if point_of(r[0]) and r[4] > 0]
+    measured = [(r[5], r) for r in runs if r[5] and r[4] > 0]
     if not measured:
         raise SystemExit('cluster_estimate: --project needs finished shear runs to scale from')
     per_strain = median(r[3] / r[4] * I / kappa ** 0.5 for (kappa, _, I), r in measured)  # at I = 1, kappa = 1
@@ -59,12 +52,12 @@ def projected(runs, points):
     transient = median(r[2] / r[3] * r[4] for _, r in measured)  # strain: the cost is linear in it
     done = {pt for pt, _ in measured}
     return [(f'projected k{kappa:g}/I{I:g}_eta{eta:g}', setup * kappa ** 0.5, per_strain * kappa ** 0.5 / I * transient,
-             per_strain * kappa ** 0.5 / I * averaging, averaging)
+             per_strain * kappa ** 0.5 / I * averaging, averaging, (kappa, eta, I))
             for kappa, eta, I in points if (kappa, eta, I) not in done]
 
 
 def replica_time(run, k, min_strain):
-    _, setup, transient, averaging, strain = run
+    _, setup, transient, averaging, strain, _ = run
     k = min(k, max(1, int(strain // min_strain)))
     return setup + transient + averaging / k
 
