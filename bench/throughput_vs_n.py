@@ -62,6 +62,13 @@ def figure(rows, ns, engines, path):
     os.replace(tmp, path)
 
 
+def write(rows, ns, engines, csv_path):
+    """The CSV of every run and the figure of the sizes ns, each atomically."""
+    cols = sorted({k for r in rows for k in r})
+    atomic_write_csv(csv_path, cols, [[r.get(c, '') for c in cols] for r in rows])
+    figure(rows, ns, engines, Path(csv_path).with_suffix('.png'))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--n', type=int, nargs='+', default=[250, 1000, 4000, 16000, 64000])
@@ -76,10 +83,7 @@ def main():
         for r in rows:
             r['n'] = int(r['n'])
         ns = sorted({r['n'] for r in rows if all(any(q['n'] == r['n'] and q['engine'] == e for q in rows) for e in a.engines)})
-        rows = [r for r in rows if r['n'] in ns]
-        cols = sorted({k for r in rows for k in r})
-        atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
-        figure(rows, ns, a.engines, Path(a.csv).with_suffix('.png'))
+        write([r for r in rows if r['n'] in ns], ns, a.engines, a.csv)
         return
     rows, done = [], []
     for n in a.n:
@@ -91,9 +95,7 @@ def main():
                 rows.append({**r, 'engine': e, 'n': n, 'steps': steps, 'repeat': rep})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
         done.append(n)  # the CSV and the figure after each n: a long sweep stopped keeps what it measured
-        cols = sorted({k for r in rows for k in r})
-        atomic_write_csv(a.csv, cols, [[r.get(c, '') for c in cols] for r in rows])
-        figure(rows, done, a.engines, Path(a.csv).with_suffix('.png'))
+        write(rows, done, a.engines, a.csv)
     print('\nmedian M disk-steps per CPU second')
     print('n      ' + ' '.join(f'{e:>13}' for e in a.engines))
     for n in a.n:
