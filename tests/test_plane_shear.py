@@ -165,8 +165,11 @@ def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_p
     fresh, _ = runs(0.2, 0, 8, 2)
     warm, _ = finished(tmp_path / 'warm', I=0.2, eta=0, n=200, strain=8, transient_strain=2,
                        start_from=source['params']['out'])
-    slope, err = profile_slope(warm)  # the new rate is imposed (as test_velocity_profile_...)
-    assert abs(slope - 1.0) < max(0.02, 3 * err)
+    # the new rate is imposed: the old one would give a slope of 0.5. At n = 200 over 6 strain units the slope
+    # wanders by several per cent on a strain unit or more, longer than its blocks resolve (1.029 +- 0.006 in
+    # a CI run; 0.95-1.07 measured at n = 1000), hence a resolution of 0.06 rather than the block error alone
+    slope, err = profile_slope(warm)
+    assert abs(slope - 1.0) < max(0.06, 3 * err)
     assert warm['stress_time_mean']['syy'] == pytest.approx(1.0, abs=0.03)  # the law's steady rule; fresh runs at I = 0.2 show +2-3 %
     a, b = warm['mu_star'], fresh['mu_star']
     assert abs(a['mean'] - b['mean']) < 3 * np.hypot(a['err'], b['err'])
