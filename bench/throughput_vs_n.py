@@ -23,7 +23,7 @@ from bench.vs_lammps import ENGINES, run  # noqa: E402
 from common.run_io import atomic_write_csv  # noqa: E402
 
 DISK_STEPS = 2e7
-LABELS = {'yade': 'ours (lean 2D path)', 'yade-stock': 'YADE stock engines', 'lammps': 'LAMMPS pair granular',
+LABELS = {'yade': 'ours (lean 2D path, LeanStep)', 'yade-flat': 'ours, lean engines at the top level (before LeanStep)', 'yade-stock': 'YADE stock engines', 'lammps': 'LAMMPS pair granular',
           'lammps-hooke': 'LAMMPS gran/hooke/history'}
 
 

@@ -5,7 +5,7 @@ bench/lammps_shear.py (LAMMPS wheel) in turn, lean stock LAMMPS lean stock LAMMP
 noise hits all alike; each starts from the same steady cell (bench/prepare_cell.py) and is timed in CPU
 seconds of its process. With --together, the engines of a repeat run at the same time, one core each.
 Prints every run, the medians and the ratios per n, and writes them to a CSV.
-Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-stock lammps lammps-hooke]
+Usage: python3 bench/vs_lammps.py [--n 1000 4000] [--repeats 3] [--steps 5000] [--engines yade yade-flat yade-stock lammps lammps-hooke]
        [--together] [--csv results/vs_lammps.csv]
        python3 bench/vs_lammps.py --from-csv results/vs_lammps_together_se3.csv   (the summary of a saved run)
 """
@@ -24,14 +24,16 @@ from common.run_io import atomic_write_csv  # noqa: E402
 VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flows' / 'bench-venv'))
 
 
-ENGINES = ('yade', 'yade-stock', 'lammps', 'lammps-hooke')  # lammps: pair granular; lammps-hooke: gran/hooke/history
+# yade: the lean path in a LeanStep; yade-flat: the same engines at the top level (before LeanStep); lammps: pair granular;
+# lammps-hooke: gran/hooke/history
+ENGINES = ('yade', 'yade-flat', 'yade-stock', 'lammps', 'lammps-hooke')
 
 
 def run(engine, n, steps):
     env = {**os.environ, 'OMP_NUM_THREADS': '1'}
     if engine.startswith('yade'):
         cmd = [str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/shear_throughput.py', str(n), str(steps)]
-        cmd += ['stock'] if engine == 'yade-stock' else []
+        cmd += {'yade': [], 'yade-flat': ['flat'], 'yade-stock': ['stock']}[engine]
     else:
         if not (VENV / 'bin' / 'python').exists():
             raise SystemExit(f'no LAMMPS wheel in {VENV}: run make bench-deps')
@@ -68,7 +70,7 @@ def main():
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=5000)
     ap.add_argument('--csv', default=None)
-    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all four)')
+    ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all)')
     ap.add_argument('--together', action='store_true',
                     help="run a repeat's engines at the same time, one core each (as many cores as engines): "
                          'the load of a shared machine then hits both alike, far less noise in the ratio than in turn')

@@ -4,12 +4,13 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
 from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, time_step
-from contact_engines import cohesive_engines
+from contact_engines import cohesive_engines, scene_engines, set_engines
 from disks import disk
 
 
-def shear_cell(L, H, xy, disks, lean=True):
-    """disks: [(x, y, r, vx, vy, wz), ...], total velocities; returns the PlaneShearController."""
+def shear_cell(L, H, xy, disks, lean=True, own_arrays=True):
+    """disks: [(x, y, r, vx, vy, wz), ...], total velocities; returns the PlaneShearController. own_arrays: the lean
+    engines inside a LeanStep (else at the top level, reading and writing YADE's objects every step)."""
     O.periodic = True
     O.cell.hSize = Matrix3(L, xy, 0, 0, H, 0, 0, 0, 3.0)
     O.cell.homoDeform = 1
@@ -20,9 +21,9 @@ def shear_cell(L, H, xy, disks, lean=True):
         b.state.vel = Vector3(vx, vy, 0)
         b.state.angVel = Vector3(0, 0, wz)
     ctrl = PlaneShearController(pressure=1.0, gp=GP, shearRate=SHEAR_RATE)
-    O.engines = cohesive_engines(extra=[ctrl], lean=lean)
+    set_engines(cohesive_engines(extra=[ctrl], lean=lean), own_arrays=own_arrays)
     O.dt = time_step()
     shear = Matrix3(0, SHEAR_RATE, 0, 0, 0, 0, 0, 0, 0)
     O.cell.velGrad = shear
-    O.engines[-1].prevVelGrad = shear  # the velocities already hold the mean flow
+    scene_engines()[-1].prevVelGrad = shear  # the velocities already hold the mean flow
     return ctrl

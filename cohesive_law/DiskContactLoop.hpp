@@ -6,6 +6,7 @@
 #pragma once
 
 #include "CohesiveTensile.hpp"
+#include "LeanState.hpp"
 
 #include <core/GlobalEngine.hpp>
 #include <core/Interaction.hpp>
@@ -18,33 +19,9 @@ class DiskContactLoop : public GlobalEngine {
 public:
 	void action() override;
 
-private:
-	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat (again when the count changes)
-	// The loop works in the plane (x, y; spin about z) on compact arrays: YADE's Vector3r operations do not inline
-	// in this build, and the per-interaction heap objects no longer fit in the cache at a few thousand disks.
-	struct Disk {
-		Real x, y, vx, vy, spin;
-		Real radius; // < 0: no body with this id
-	};
-	std::vector<Disk> disks; // this step's state of every body, by id
-	struct Load {
-		Real fx, fy, torque;
-	};
-	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
-	// Every interaction of the container, in its order, with pointers to its parts and its last normal, read in
-	// sequence, so that the heap objects can be fetched ahead. The interaction (ids; its periodic image, which a
-	// flip of the cell changes) and the physics (which Python may change between steps) are read in place every
-	// step; the ScGeom is written, never read.
-	struct Contact {
-		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction in the cache
-		ScGeom*                 geom; // null: a potential contact
-		CohesiveTensilePhys*    phys;
-		Real                    nx, ny;       // the normal at the last step (ScGeom's, which is written, not read)
-	};
-	std::vector<Contact> contacts;
-	void                 load(Contact& c, const shared_ptr<Interaction>& I);
-	void                 makeReal(Contact& c, Real r1, Real r2, Real nx, Real ny);
-	void                 endContact(Contact& c);
+	// the arrays the step works on, read from and written back to YADE's objects every step when this engine runs on
+	// its own; inside a LeanStep they are the step's (LeanState.hpp)
+	LeanState state;
 
 public:
 	// clang-format off
@@ -61,6 +38,13 @@ public:
 		((Matrix3r, kineticStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_i m_i v'_i \\otimes v'_i$ over the dynamic bodies, $v'$ relative to the mean flow about the centre of mass (as :yref:`PlaneShearController`), periodic cells only; not divided by the area."))
 		((long, stressIter, -1, Attr::readonly, "The step at which the stress sums were last made (with ``sumStress``)."))
 	);
+	// the stress sums of a contact step, made by this engine or by a LeanStep on its behalf
+	void setStressSums(const LeanState::StressSums& sums, long iter)
+	{
+		contactStressSum = sums.contact;
+		kineticStressSum = sums.kinetic;
+		stressIter       = iter;
+	}
 	// clang-format on
 };
 REGISTER_SERIALIZABLE(DiskContactLoop);

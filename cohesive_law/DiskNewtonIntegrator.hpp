@@ -3,17 +3,21 @@
 // It is a NewtonIntegrator, so the collider finds it and its Verlet bookkeeping is unchanged.
 #pragma once
 
+#include "LeanState.hpp"
+
 #include <pkg/dem/NewtonIntegrator.hpp>
 
 namespace yade {
 
 class DiskNewtonIntegrator : public NewtonIntegrator {
 	// Cell::getCos() when the collider last made the bodies' boxes (NaN: not known, e.g. after a load; not saved)
-	Vector3r cosAtBoxes = Vector3r::Constant(std::numeric_limits<Real>::quiet_NaN());
-	// the largest growth, per unit half-width, of a box's enlargement for the cell's skew since the boxes were made
-	Real skewGrowthSinceBoxes(const Cell& cell);
+	Vector3r  cosAtBoxes = Vector3r::Constant(std::numeric_limits<Real>::quiet_NaN());
+	LeanState state; // on its own, the bodies are read in and written back every step (LeanState.hpp)
 
 public:
+	// the largest growth, per unit half-width, of a box's enlargement for the cell's skew since the boxes were made
+	// (boxesMadeNow: the collider made them this step)
+	Real skewGrowthSinceBoxes(const Cell& cell, bool boxesMadeNow);
 	void action() override;
 	// clang-format off
 	YADE_CLASS_BASE_DOC(DiskNewtonIntegrator, NewtonIntegrator,

@@ -1,5 +1,6 @@
 #include "PlaneShearController.hpp"
 #include "DiskContactLoop.hpp"
+#include "LeanStep.hpp"
 #include "plane_shear_kernel.h"
 #include "require_range.h"
 
@@ -32,9 +33,7 @@ void PlaneShearController::measureStress()
 	const Matrix3r& hs   = cell.hSize;
 	const Real      area = hs(0, 0) * hs(1, 1) - hs(0, 1) * hs(1, 0); // the cell's area in the xy plane
 	Matrix3r        c    = Matrix3r::Zero();
-	const DiskContactLoop* loop = nullptr; // it sums the contact stress of this step already
-	for (const auto& e : scene->engines)
-		if (!loop) loop = dynamic_cast<const DiskContactLoop*>(e.get());
+	const DiskContactLoop* loop = LeanStep::findContactLoop(*scene); // it sums the contact stress of this step already
 	if (loop && loop->stressIter == scene->iter) { // summed by the contact loop this step
 		contactStress = loop->contactStressSum / area;
 		kineticStress = loop->kineticStressSum / area;

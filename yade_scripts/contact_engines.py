@@ -2,14 +2,19 @@
 
 Two equivalent paths (tested step by step against each other, tests/test_lean_path.py):
 - lean (default): DiskContactLoop (geometry, physics and law of disk contacts in one pass, summing the
-  contact stress on the way) and DiskNewtonIntegrator (leapfrog of x, y and the spin about z);
+  contact stress on the way) and DiskNewtonIntegrator (leapfrog of x, y and the spin about z), run by one
+  LeanStep engine that keeps the disks and contacts in arrays of its own between steps (docs/lean_state.md);
 - stock: YADE's InteractionLoop with Ig2/Ip2/Law2 functors and NewtonIntegrator.
+A scene builds the flat list (cohesive_engines), installs it with set_engines and reads it back with
+scene_engines, whichever path it is on.
 """
 import math
 
+from yade import O
+
 from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
-                          InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys,
+                          InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
                           Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PlaneShearController)
 
 
@@ -52,6 +57,23 @@ def lean_engines(engines):
             if isinstance(e, InsertionSortCollider):
                 e.newton = newton
     return out
+
+
+def set_engines(engines, own_arrays=True):
+    """O.engines from a flat list: on the lean path inside one LeanStep (own_arrays), which then owns the step;
+    the collider is pointed at the integrator, which it can no longer find among O.engines."""
+    engines = list(engines)
+    newton = next((e for e in engines if isinstance(e, NewtonIntegrator)), None)
+    for e in engines:
+        if isinstance(e, InsertionSortCollider) and newton is not None:
+            e.newton = newton
+    lean = any(isinstance(e, (DiskContactLoop, DiskNewtonIntegrator)) for e in engines)
+    O.engines = [LeanStep(engines=engines, label='lean_step')] if lean and own_arrays else engines
+
+
+def scene_engines():
+    """The scene's flat engine list (the engines of its LeanStep, if it has one)."""
+    return list(O.engines[0].engines) if len(O.engines) == 1 and isinstance(O.engines[0], LeanStep) else list(O.engines)
 
 
 def collision_time(kn, restitution, reduced_mass):

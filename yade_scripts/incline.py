@@ -20,7 +20,7 @@ from yade.wrapper import CohesiveTensileMat
 
 from common.incline_profiles import FLOW_VELOCITY, StopRule, bagnold_exponent, bulk_friction, bulk_mask, plug_thickness, profiles, regime, surface_height
 from common.run_io import REPO, atomic_write_csv
-from contact_engines import cohesive_engines, collision_time, lean_engines
+from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk
 from incline_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name
 from incline_recorder import COLUMNS, InclineRecorder, layer_stress_engine
@@ -77,34 +77,34 @@ def build():
         x += dk
     O.bodies.append([disk((c[0], base_top + 1.2 + c[1]), r, mat) for c, r in zip(centres, radii)])
     layers = int(math.ceil(1.5 * p['H'])) + 5
-    O.engines = cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers, every=p['stress_every'])],
-                                 lean=p['engines'] == 'lean')
+    set_engines(cohesive_engines(gravity=gravity(p['theta']), extra=[layer_stress_engine(base_top, layers, every=p['stress_every'])],
+                                 lean=p['engines'] == 'lean'))
     O.dt = p["dt_fraction"] * collision_time(kn, p["e"], 2 * float(min(radii)) ** 2)  # two smallest disks: m* = m/2 = 2 r^2
 
 
 def load_state(path):
     O.load(str(path))
     if p['engines'] == 'lean':
-        O.engines = lean_engines(O.engines)
+        set_engines(lean_engines(scene_engines()))
 
 
 L = p['L']
 if run.has_checkpoint():  # --- continue: the scene from its state, the averaging from the progress saved with it
     saved = run.resume(load_state, lambda: True if run.progress else 'no progress saved with it')
-    recorder = InclineRecorder(O.engines[-2], L)
+    recorder = InclineRecorder(scene_engines()[-2], L)
     recorder.restore(saved['recorder'])
     loop = saved['loop']
     print(f"{out}: continuing from t = {O.time:.1f}", flush=True)
 else:  # --- a new run
     run.started()
     build()
-    recorder = InclineRecorder(O.engines[-2], L)
+    recorder = InclineRecorder(scene_engines()[-2], L)
     # the ramp's windows and the stop rule: everything the loop carries from one record to the next
     loop = {'theta': p['theta'], 'averaging': False, 'window_from': p['theta'], 'ramp_windows': [], 'ramp_rows': [],
             'ramp_columns': [], 'stop_rule': StopRule(p['transient'])}
 n = sum(1 for b in O.bodies if b.dynamic)
 kn = O.materials[0].kn
-newton = O.engines[-1]
+newton = scene_engines()[-1]
 
 # --- run: record every record_time; average profiles after the transient; the ramp lowers the slope
 # and averages the profiles over each span of ramp_window degrees (quasi-steady windows)

@@ -20,7 +20,7 @@ from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
 from common.homogeneity import homogeneity
 from common.steady import friction_from_stress, shear_steady_window, shear_target_reached, summarize, window_drift
-from contact_engines import cohesive_engines, collision_time, lean_engines
+from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk
 from packing import polydisperse_radii, random_loose_packing
 from run_lifecycle import RunDir
@@ -49,7 +49,7 @@ wall_start = time.time()
 
 
 def controller():
-    return next(e for e in O.engines if isinstance(e, PlaneShearController))
+    return next(e for e in scene_engines() if isinstance(e, PlaneShearController))
 
 
 def checkpoint(recorder, force_state=False):
@@ -63,7 +63,7 @@ def load_state(path):
     """A saved scene, on the engines asked for (a state saved before the lean path has YADE's)."""
     O.load(str(path))
     if p['engines'] == 'lean':
-        O.engines = lean_engines(O.engines)
+        set_engines(lean_engines(scene_engines()))
 
 
 def set_cohesion(pull_off):
@@ -81,11 +81,12 @@ def start_shear(ctrl, rate, added_rate):
     gradient changes. A new Cell.velGrad takes effect in Newton, after this step's contacts, so: one step
     that switches the gradient on without kicking the grains (prevVelGrad = the new gradient), then the
     grains get the added mean flow themselves, once."""
-    O.engines = [e for e in O.engines if e.label != 'recording']  # a loaded state's recorder is replaced
+    engines = [e for e in scene_engines() if e.label != 'recording']  # a loaded state's recorder is replaced
     shear = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
     ctrl.isotropic, ctrl.shearRate = False, rate
     O.cell.velGrad = shear
-    O.engines[-1].prevVelGrad = shear
+    engines[-1].prevVelGrad = shear
+    set_engines(engines)
     O.step()
     for b in O.bodies:
         b.state.vel = b.state.vel + Vector3(added_rate * b.state.pos[1], 0, 0)
@@ -93,13 +94,13 @@ def start_shear(ctrl, rate, added_rate):
     O.tags['phase'] = 'shear'
     O.tags['shear_start_iter'] = str(O.iter)
     record_steps = max(1, int(round(p['record_strain'] / (rate * O.dt))))
-    O.engines = O.engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
-                                  O.engines[-1]]
+    set_engines(engines[:-1] + [PyRunner(iterPeriod=record_steps, command='recorder.record()', label='recording'),
+                                engines[-1]])
 
 
 def series_reaches_state():
     """True when the saved series and profiles run up to the loaded state (within a record), else why not."""
-    period = next((e.iterPeriod for e in O.engines if e.label == 'recording'), None)
+    period = next((e.iterPeriod for e in scene_engines() if e.label == 'recording'), None)
     start = int(O.tags['shear_start_iter']) if 'shear_start_iter' in O.tags.keys() else 0
     if period is None or O.iter - start < period:
         return True  # saved before the first record
@@ -168,7 +169,7 @@ else:  # --- a new run: disks, isotropic compression without cohesion, cohesion 
     smallest = min(b.state.mass for b in O.bodies)
     O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
     ctrl = PlaneShearController(pressure=P, gp=gp, isotropic=True, shearRate=0, label='shearCell')
-    O.engines = cohesive_engines(verlet_distance=-p['verlet'], extra=[ctrl], lean=p['engines'] == 'lean')
+    set_engines(cohesive_engines(verlet_distance=-p['verlet'], extra=[ctrl], lean=p['engines'] == 'lean'))
 
     # compress to P: until both stresses stay within 1 % of P over two checks, kinetic stress < 1 % of P
     t_unit = math.sqrt(m / P)

@@ -6,7 +6,8 @@
 # ForceEngine before the contact loop and permanent forces and torques as well. With convert:
 # both start on the stock engines, the state
 # is saved and reloaded, and one goes on with contact_engines.lean_engines (as a warm start from a
-# state saved before the lean path). Prints RESULT with the largest differences after `steps`.
+# state saved before the lean path). The lean engines run inside a LeanStep (their own arrays); with compare=flat
+# the reference is the same engines at the top level. Prints RESULT with the largest differences after `steps`.
 import json
 import math
 import random
@@ -16,7 +17,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, ForceEngine, PlaneShearController
 
-from contact_engines import cohesive_engines, collision_time, lean_engines
+from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk
 
 p = json.loads(sys.argv[1])
@@ -24,7 +25,7 @@ n, steps, case = p.get('n', 225), p.get('steps', 2000), p['case']
 KN = 1e4
 
 
-def build(lean):
+def build(lean, own_arrays=True):
     O.reset()
     rng = random.Random(3)
     side = int(math.ceil(math.sqrt(n)))
@@ -51,12 +52,14 @@ def build(lean):
             b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
             b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
     convert = p.get('convert', False)
-    O.engines = cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert)
+    set_engines(cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert), own_arrays=own_arrays)
     O.dt = collision_time(KN, 0.1, 0.32) / 50
     if case.startswith('shear'):
         O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
     if p.get('forces'):  # other sources of force, which the contact forces must add to: an engine before the contact loop,
-        O.engines = O.engines[:1] + [ForceEngine(ids=list(range(n // 2, n // 2 + 20)), force=(0.3, -0.2, 0))] + O.engines[1:]
+        engines = scene_engines()
+        set_engines(engines[:1] + [ForceEngine(ids=list(range(n // 2, n // 2 + 20)), force=(0.3, -0.2, 0))] + engines[1:],
+                    own_arrays=own_arrays)
         O.forces.setPermF(n // 3, Vector3(0.2, 0.1, 0))  # permanent forces
         O.forces.setPermT(n // 3 + 1, Vector3(0, 0, 0.05))
     if convert:
@@ -64,7 +67,7 @@ def build(lean):
         O.saveTmp('before')
         O.loadTmp('before')
         if lean:
-            O.engines = lean_engines(O.engines)
+            set_engines(lean_engines(scene_engines()), own_arrays=own_arrays)
     if case == 'shear_flip':
         O.run(steps // 2, True)
         for i in O.interactions:
@@ -74,12 +77,13 @@ def build(lean):
         O.run(steps - steps // 2, True)
     else:
         O.run(steps, True)
-    stress = O.engines[3].stress if case.startswith('shear') else Matrix3.Zero
+    stress = scene_engines()[3].stress if case.startswith('shear') else Matrix3.Zero
     return ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
             sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0])
 
 
-stock, lean = build(False), build(True)
+# compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
+stock, lean = (build(True, own_arrays=False) if p.get('compare') == 'flat' else build(False)), build(True)
 dpos = max((a[0] - b[0]).norm() for a, b in zip(stock[0], lean[0]))
 dvel = max((a[1] - b[1]).norm() for a, b in zip(stock[0], lean[0]))
 dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))

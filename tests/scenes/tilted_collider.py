@@ -12,7 +12,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
-from contact_engines import cohesive_engines, collision_time
+from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
 from disks import disk
 
 p = json.loads(sys.argv[1])
@@ -32,12 +32,12 @@ O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing + tilt
 for b in O.bodies:
     b.state.vel = Vector3(rate * b.state.pos[1] + rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
 ctrl = PlaneShearController(pressure=1.0, gp=100.0, shearRate=rate, label='ctrl')
-O.engines = cohesive_engines(extra=[ctrl], lean=True)
+set_engines(cohesive_engines(extra=[ctrl], lean=True), own_arrays=p.get('own_arrays', True))
 O.dt = collision_time(KN, 0.1, 0.32) / 50
 O.cell.velGrad = Matrix3(0, rate, 0, 0, 0, 0, 0, 0, 0)
-O.engines[-1].prevVelGrad = O.cell.velGrad
+scene_engines()[-1].prevVelGrad = O.cell.velGrad
 radii = np.array([b.shape.radius for b in O.bodies])
-collider = next(e for e in O.engines if 'Collider' in type(e).__name__)
+collider = next(e for e in scene_engines() if 'Collider' in type(e).__name__)
 if p.get('every_step'):  # the reference: no Verlet distance, the collider runs every step
     collider.verletDist = 0
 

@@ -1,0 +1,352 @@
+#include "LeanState.hpp"
+#include "DiskNewtonIntegrator.hpp"
+#include "prefetch_bodies.h"
+
+#include <core/State.hpp>
+#include <pkg/common/Sphere.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace yade {
+
+namespace {
+	// cos and sin of a half turn a: by their series where |a| < 0.01 (the error, below a^8/8!, is under 1e-20; a step
+	// turns a disk by ~1e-4 rad), else by the library; the library's sincos was 4 % of a step
+	void halfTurn(Real a, Real& c, Real& s)
+	{
+		if (math::abs(a) < 0.01) {
+			const Real a2 = a * a;
+			c             = 1 - a2 * (1. / 2) * (1 - a2 * (1. / 12) * (1 - a2 * (1. / 30)));
+			s             = a * (1 - a2 * (1. / 6) * (1 - a2 * (1. / 20) * (1 - a2 * (1. / 42))));
+		} else {
+			c = std::cos(a);
+			s = std::sin(a);
+		}
+	}
+}
+
+void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
+{
+	Handle&  h = handles[i];
+	Contact& c = contacts[i];
+	h.I        = I;
+	h.geom     = nullptr;
+	h.phys     = nullptr;
+	c.id1      = I->getId1();
+	c.id2      = I->getId2();
+	c.cellDist = I->cellDist;
+	c.real     = false;
+	c.dirty    = false;
+	if (!I->isReal()) return;
+	h.geom = dynamic_cast<ScGeom*>(I->geom.get());
+	h.phys = dynamic_cast<CohesiveTensilePhys*>(I->phys.get());
+	if (!h.geom || !h.phys)
+		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(I->getId1()) + "+#" + std::to_string(I->getId2())
+		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
+	const CohesiveTensilePhys& p = *h.phys;
+	c.real                       = true;
+	c.kn                         = p.kn;
+	c.ks                         = p.ks;
+	c.zeta                       = p.zeta;
+	c.pullOff                    = p.pullOff;
+	c.mu                         = p.frictionCoeff;
+	c.prevHdot                   = p.prevHdot;
+	c.tx                         = p.shearForce[0];
+	c.ty                         = p.shearForce[1];
+	c.nx                         = h.geom->normal[0];
+	c.ny                         = h.geom->normal[1];
+}
+
+void LeanState::refresh(size_t i)
+{
+	const Handle& h = handles[i];
+	Contact&      c = contacts[i];
+	c.cellDist      = h.I->cellDist;
+	if (!h.phys) return;
+	const CohesiveTensilePhys& p = *h.phys;
+	c.kn                         = p.kn;
+	c.ks                         = p.ks;
+	c.zeta                       = p.zeta;
+	c.pullOff                    = p.pullOff;
+	c.mu                         = p.frictionCoeff;
+	c.prevHdot                   = p.prevHdot;
+	c.tx                         = p.shearForce[0];
+	c.ty                         = p.shearForce[1];
+}
+
+void LeanState::writeContacts()
+{
+	for (size_t i = 0; i < contacts.size(); i++) {
+		Contact& c = contacts[i];
+		if (!c.dirty) continue;
+		c.dirty                = false;
+		const Outcome&       o = outcomes[i];
+		ScGeom&              g = *handles[i].geom;
+		CohesiveTensilePhys& p = *handles[i].phys;
+		g.normal               = Vector3r(c.nx, c.ny, 0);
+		g.penetrationDepth     = o.h;
+		g.contactPoint         = Vector3r(o.cx, o.cy, 0);
+		g.shearInc             = Vector3r(o.incx, o.incy, 0);
+		p.prevHdot             = c.prevHdot;
+		p.elasticNormalForce   = cohesive_tensile::elastic_normal_force(c.kn, o.h);
+		p.totalNormalForce     = o.N;
+		p.isAttractive         = o.N < 0;
+		p.normalForce          = Vector3r(o.N * c.nx, o.N * c.ny, 0);
+		p.shearForce           = Vector3r(c.tx, c.ty, 0);
+	}
+}
+
+void LeanState::addLoadsToForces(Scene* scene)
+{
+	if (loadsIter != scene->iter || loadsInForces) return; // no contact step yet this step, or added already
+	loadsInForces = true;
+	// With OpenMP, ForceContainer::addForce looks up the thread and checks the size of its array on every call (~6 % of
+	// a step at n = 4000); after sync() (a no-op unless another engine has added forces this step) the loads go straight
+	// into the summed arrays, which is what sync() would do with them.
+	ForceContainer& forces  = scene->forces;
+	const size_t    nBodies = loads.size();
+#ifdef YADE_OPENMP
+	if (nBodies) forces.addMaxId(Body::id_t(nBodies - 1)); // so that sync() sizes the summed arrays for every body
+	forces.sync();
+	for (size_t id = 0; id < nBodies; id++) {
+		const Load& l = loads[id];
+		if (l.fx != 0 || l.fy != 0) forces.addForceUnsynced(id, Vector3r(l.fx, l.fy, 0));
+		if (l.torque != 0) forces.addTorqueUnsynced(id, Vector3r(0, 0, l.torque));
+	}
+#else
+	for (size_t id = 0; id < nBodies; id++) {
+		const Load& l = loads[id];
+		if (l.fx != 0 || l.fy != 0) forces.addForce(id, Vector3r(l.fx, l.fy, 0));
+		if (l.torque != 0) forces.addTorque(id, Vector3r(0, 0, l.torque));
+	}
+#endif
+}
+
+void LeanState::makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny)
+{
+	const Contact& c  = contacts[i];
+	const Body*    b1 = Body::byId(c.id1, scene).get();
+	const Body*    b2 = Body::byId(c.id2, scene).get();
+	lean_state_detail::checkDisk(*b1);
+	lean_state_detail::checkDisk(*b2);
+	const shared_ptr<Interaction>& I = handles[i].I;
+	auto                           g = shared_ptr<ScGeom>(new ScGeom);
+	g->radius1                       = r1;
+	g->radius2                       = r2;
+	g->normal                        = Vector3r(nx, ny, 0);
+	I->geom                          = g;
+	I->phys                          = CohesiveTensilePhys::between(
+                static_cast<const CohesiveTensileMat&>(*b1->material),
+                static_cast<const CohesiveTensileMat&>(*b2->material),
+                massForCollision(c.id1, scene),
+                massForCollision(c.id2, scene));
+	I->iterMadeReal = scene->iter;
+	const shared_ptr<Interaction> held = I; // loadContact replaces the handle it is read from
+	loadContact(i, held);
+}
+
+void LeanState::endContact(Scene* scene, size_t i)
+{
+	scene->interactions->requestErase(handles[i].I);
+	handles[i].geom   = nullptr;
+	handles[i].phys   = nullptr;
+	contacts[i].real  = false;
+	contacts[i].dirty = false;
+}
+
+void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, StressSums& sums)
+{
+	const bool     periodic = scene->isPeriodic;
+	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
+	const Real     dt       = scene->dt;
+	const size_t   nBodies  = disks.size();
+	loads.assign(nBodies, Load { 0, 0, 0 });
+	loadsIter     = scene->iter;
+	loadsInForces = false;
+	// the kinetic stress relative to the mean flow about the centre of mass (see PlaneShearController): with
+	// u = v - velGrad x, sum m v' v'^T = sum m u u^T - M u_cm u_cm^T
+	const bool kinetic = sumStress && periodic;
+	Real       mass = 0, mux = 0, muy = 0, muxx = 0, muxy = 0, muyy = 0;
+	if (kinetic) {
+		const Matrix3r& L = scene->cell->velGrad;
+		for (size_t id = 0; id < nBodies; id++) {
+			const Disk& d = disks[id];
+			if (d.radius < 0 || !motion[id].dynamic) continue;
+			const Real m = motion[id].mass, ux = d.vx - L(0, 0) * d.x - L(0, 1) * d.y, uy = d.vy - L(1, 0) * d.x - L(1, 1) * d.y;
+			mass += m;
+			mux += m * ux;
+			muy += m * uy;
+			muxx += m * ux * ux;
+			muxy += m * ux * uy;
+			muyy += m * uy * uy;
+		}
+	}
+	Real         sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
+	const size_t nContacts = contacts.size();
+	for (size_t i = 0; i < nContacts; i++) {
+		Contact&         c   = contacts[i];
+		const Body::id_t id1 = c.id1, id2 = c.id2;
+		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
+			endContact(scene, i);
+			continue;
+		}
+		const Disk &s1 = disks[id1], &s2 = disks[id2];
+		const Vector3i& cd     = c.cellDist;
+		const bool      across = periodic && (cd[0] || cd[1] || cd[2]); // most contacts are inside the cell
+		Real            bx = s2.x - s1.x, by = s2.y - s1.y;               // branch from 1 to 2
+		Real            dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;         // velocity of 2's image relative to 1
+		if (across) {
+			const Vector3r shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
+			bx += shift[0];
+			by += shift[1];
+			dvx += shiftVel[0];
+			dvy += shiftVel[1];
+		}
+		const bool wasReal = c.real;
+		const Real r1 = s1.radius, r2 = s2.radius;
+		const Real distSq = bx * bx + by * by;
+		if (!wasReal && distSq > (r1 + r2) * (r1 + r2)) continue; // still apart: a potential contact
+		const Real dist = std::sqrt(distSq);
+		const Real nx = bx / dist, ny = by / dist;
+		const Real h  = r1 + r2 - dist;
+		if (!(h > 0)) { // the contact ends: no force at a distance
+			if (wasReal) endContact(scene, i);
+			continue;
+		}
+		if (!wasReal) makeReal(scene, i, r1, r2, nx, ny);
+		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
+		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
+		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
+		double     T[2] = { c.tx - c.ty * turn, c.ty + c.tx * turn };
+		c.nx            = nx;
+		c.ny            = ny;
+		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
+		const Real   alpha = (r1 + r2) / (r1 + r2 - h);
+		const Real   spin  = r1 * s1.spin + r2 * s2.spin;
+		const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
+		const Real   rvn = rvx * nx + rvy * ny;
+		const double inc[2] = { (rvx - rvn * nx) * dt, (rvy - rvn * ny) * dt };
+		// the law (cohesive_tensile::contact_step, as CohesiveTensilePhys::step<2>)
+		double     prev = c.prevHdot;
+		const Real N    = cohesive_tensile::contact_step<2>(c.kn, c.ks, c.zeta, c.pullOff, c.mu, h, -(dvx * nx + dvy * ny), prev,
+                                                         extrapolateRate, T, inc);
+		c.prevHdot      = prev;
+		c.tx            = T[0];
+		c.ty            = T[1];
+		c.dirty         = true;
+		const Real fx   = -N * nx - T[0], fy = -N * ny - T[1]; // on body 1
+		const Real nxf  = nx * fy - ny * fx;                   // z of n x f
+		loads[id1].fx += fx;
+		loads[id1].fy += fy;
+		loads[id1].torque += (r1 - 0.5 * h) * nxf;
+		loads[id2].fx -= fx;
+		loads[id2].fy -= fy;
+		loads[id2].torque += (r2 - 0.5 * h) * nxf;
+		if (sumStress) {
+			sxx -= fx * bx;
+			sxy -= fx * by;
+			syx -= fy * bx;
+			syy -= fy * by;
+		}
+		outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
+	}
+	if (sumStress) {
+		sums.contact << sxx, sxy, 0, syx, syy, 0, 0, 0, 0;
+		sums.kinetic = Matrix3r::Zero();
+		if (mass > 0) {
+			sums.kinetic(0, 0) = muxx - mux * mux / mass;
+			sums.kinetic(0, 1) = sums.kinetic(1, 0) = muxy - mux * muy / mass;
+			sums.kinetic(1, 1) = muyy - muy * muy / mass;
+		}
+	}
+}
+
+void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
+{
+	if (newton.damping != 0) throw std::runtime_error("DiskNewtonIntegrator: damping must be 0 (use NewtonIntegrator for numerical damping).");
+	if (scene->trackEnergy) throw std::runtime_error("DiskNewtonIntegrator: energy tracking is not supported (use NewtonIntegrator).");
+	ForceContainer& forces = scene->forces;
+	forces.sync();
+	const Real dt   = scene->dt;
+	Cell&      cell = *scene->cell;
+	if (cell.velGradChanged || cell.nextVelGrad != Matrix3r::Zero()) { // as NewtonIntegrator: a deferred velGrad takes effect now
+		cell.velGrad        = cell.nextVelGrad;
+		cell.velGradChanged = 0;
+		cell.nextVelGrad    = Matrix3r::Zero();
+	}
+	const bool periodic = scene->isPeriodic;
+	const int  homo     = cell.homoDeform;
+	if (periodic && homo > 1 && (cell.velGrad != Matrix3r::Zero() || newton.prevVelGrad != Matrix3r::Zero()))
+		throw std::runtime_error("DiskNewtonIntegrator: a deforming cell needs Cell.homoDeform = 0 or 1.");
+	const bool     kick   = periodic && homo;
+	const Matrix3r dV     = cell.velGrad - newton.prevVelGrad;
+	const Real     dSpinZ = -0.5 * (dV(0, 1) - dV(1, 0)); // z of the spin change of the mean flow
+	// When must the collider run again? See DiskNewtonIntegrator.hpp: with homoDeform = 1, when a body's displacement
+	// plus the growth of its box's skew enlargement since the boxes were made reaches its sweep length.
+	const bool affine = periodic && homo == 1;
+	if (periodic && !affine && !std::isnan(newton.prevCellSize[0]) && newton.prevCellSize != cell.getSize())
+		newton.maxVelocitySq = (newton.prevCellSize - cell.getSize()).squaredNorm() / (dt * dt);
+	else
+		newton.maxVelocitySq = 0;
+	const Real skewGrowth = affine ? newton.skewGrowthSinceBoxes(cell, firstBoxIter == scene->iter) : 0;
+	const bool pending    = loadsIter == scene->iter && !loadsInForces && loads.size() == disks.size(); // loads not in forces
+
+	constexpr unsigned disk                = State::DOF_Z | State::DOF_RX | State::DOF_RY;
+	const Vector3r&    gravity             = newton.gravity;
+	Real               maxDisplacementFlag = 0; // as NewtonIntegrator::saveMaximaDisplacement
+	for (size_t id = 0; id < disks.size(); id++) {
+		Disk& d = disks[id];
+		if (d.radius < 0) continue;
+		Motion& m = motion[id];
+		if (m.clump) throw std::runtime_error("DiskNewtonIntegrator: clumps are not supported.");
+		const bool fixed = m.blockedDOFs == unsigned(State::DOF_ALL);
+		if (!fixed) {
+			if (m.blockedDOFs != disk)
+				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(id) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
+			Vector3r f = forces.getForce(id), t = forces.getTorque(id);
+			if (pending) { // as if added to the forces: the same sums
+				const Load& l = loads[id];
+				if (l.fx != 0 || l.fy != 0) f += Vector3r(l.fx, l.fy, 0);
+				if (l.torque != 0) t += Vector3r(0, 0, l.torque);
+			}
+			d.vx += dt * (f[0] / m.mass + gravity[0]);
+			d.vy += dt * (f[1] / m.mass + gravity[1]);
+			d.spin += dt * t[2] / m.inertiaZ;
+		}
+		if (kick) { // the velocity change of the mean flow at this body
+			const Real x = d.x, y = d.y, z = m.z;
+			d.vx += dV(0, 0) * x + dV(0, 1) * y + dV(0, 2) * z;
+			d.vy += dV(1, 0) * x + dV(1, 1) * y + dV(1, 2) * z;
+			m.vz += dV(2, 0) * x + dV(2, 1) * y + dV(2, 2) * z;
+			d.spin += dSpinZ;
+		}
+		d.x += d.vx * dt;
+		d.y += d.vy * dt;
+		m.z += m.vz * dt;
+		const Real half = 0.5 * d.spin * dt; // half the rotation about z
+		if (half != 0) {
+			Real c, sn;
+			halfTurn(half, c, sn);
+			Quaternionr& q = m.ori; // (c, 0, 0, sn) * q, normalized
+			const Real w = c * q.w() - sn * q.z(), x = c * q.x() - sn * q.y(), y = c * q.y() + sn * q.x(), z = c * q.z() + sn * q.w();
+			const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
+			q            = Quaternionr(k * w, k * x, k * y, k * z);
+		}
+		if (m.bounded) { // how far the body is from where the collider last saw it, in units of its sweep length
+			const Vector3r& ref  = m.refPos;
+			const Real      disp = math::max(math::abs(d.x - ref[0]), math::max(math::abs(d.y - ref[1]), math::abs(m.z - ref[2])));
+			// the box's half-width (radius and skew enlargement, without the sweep) bounds the radius from above
+			const Real margin   = skewGrowth > 0 ? m.sweep - skewGrowth * m.halfWidth : m.sweep;
+			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < margin) ? Real(0.5) : Real(2));
+		}
+	}
+	newton.maxVelocitySq = math::max(newton.maxVelocitySq, maxDisplacementFlag);
+	if (periodic) {
+		newton.prevCellSize = cell.getSize();
+		newton.prevVelGrad = cell.prevVelGrad = cell.velGrad;
+	}
+}
+
+} // namespace yade

@@ -1,0 +1,216 @@
+// The hot state of the lean 2D path in compact arrays: per disk its position, velocity, spin, orientation,
+// mass, inertia, radius and box; per contact its ids, periodic image, physics constants and elastic shear force.
+// The contact loop and the integrator work on these arrays; YADE's objects (State, Interaction, ScGeom,
+// CohesiveTensilePhys) are read into them (read*) and written back from them (write*) only where something
+// else may read or change the objects. Who decides when is the caller: DiskContactLoop and DiskNewtonIntegrator
+// on their own do it every step; LeanStep (docs/lean_state.md) only around engines outside the lean path and at
+// the end of a run, which is what saves the traffic through YADE's scattered heap objects.
+#pragma once
+
+#include "CohesiveTensile.hpp"
+#include "prefetch_bodies.h"
+
+#include <core/Interaction.hpp>
+#include <core/Scene.hpp>
+#include <lib/base/Math.hpp>
+#include <core/State.hpp>
+#include <pkg/common/Sphere.hpp>
+#include <pkg/dem/ScGeom.hpp>
+
+#include <stdexcept>
+#include <string>
+
+#include <vector>
+
+namespace yade {
+
+class DiskNewtonIntegrator;
+
+struct LeanState {
+	// what the contact loop reads of a disk, 48 bytes
+	struct Disk {
+		Real x, y, vx, vy, spin;
+		Real radius; // < 0: no body with this id
+	};
+	// the rest of a body, for the integrator
+	struct Motion {
+		Real        z, vz;
+		Quaternionr ori;
+		Real        mass, inertiaZ;
+		Vector3r    refPos;           // the box's reference position (the collider's), where it has a box
+		Real        sweep, halfWidth; // its sweep length, and its half-width without the sweep
+		unsigned    blockedDOFs;
+		bool        bounded, clump, dynamic;
+	};
+	std::vector<Disk>   disks;  // by body id
+	std::vector<Motion> motion; // by body id
+	struct Load {
+		Real fx, fy, torque;
+	};
+	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
+	long              loadsIter     = -1;    // the step they are of
+	bool              loadsInForces = false; // whether they were added to scene->forces already
+
+	// One entry per interaction of the container, in its order: the ids, image and physics read once (the
+	// physics and image again only when YADE's objects may have changed), the normal and shear force kept.
+	struct Contact {
+		Body::id_t id1, id2;
+		Vector3i   cellDist;
+		bool       real;
+		bool       dirty; // stepped since its objects were last written
+		Real       kn, ks, zeta, pullOff, mu, prevHdot;
+		Real       tx, ty; // the elastic tangential force (CohesiveTensilePhys::shearForce)
+		Real       nx, ny; // the normal at the last step
+	};
+	// what the step leaves for YADE's ScGeom and CohesiveTensilePhys, written back on demand
+	struct Outcome {
+		Real h, N, cx, cy, incx, incy;
+	};
+	struct Handle {
+		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction
+		ScGeom*                 geom;
+		CohesiveTensilePhys*    phys;
+	};
+	std::vector<Contact> contacts;
+	std::vector<Outcome> outcomes;
+	std::vector<Handle>  handles;
+
+	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat
+	long   firstBoxIter  = -1; // Bound::lastUpdateIter of the first body with a box, when the bodies were read
+
+	// bodies -> disks and motion; with disksOnly, DiskContactLoop's check that they are disks of CohesiveTensileMat
+	[[gnu::always_inline]] void readBodies(Scene* scene, bool disksOnly);
+	// the container -> contacts: an entry whose interaction, geometry or physics object changed is loaded anew, the
+	// others' image and physics values read again (a flip of the cell, Python); the normal stays the array's
+	[[gnu::always_inline]] void readContacts(Scene* scene);
+	// disks and motion -> State
+	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
+	// contacts and outcomes -> ScGeom and CohesiveTensilePhys
+	void writeContacts();
+	// loads -> scene->forces (once per step)
+	void addLoadsToForces(Scene* scene);
+
+	// One step of every contact (geometry, physics and law, DiskContactLoop's), with the stress sums on the way
+	struct StressSums {
+		Matrix3r contact = Matrix3r::Zero(), kinetic = Matrix3r::Zero();
+	};
+	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, StressSums& sums);
+	// One leapfrog step of every body (DiskNewtonIntegrator's), forces = scene->forces plus the loads not added there
+	void integrate(Scene* scene, DiskNewtonIntegrator& newton);
+
+private:
+	void loadContact(size_t i, const shared_ptr<Interaction>& I);
+	void refresh(size_t i);
+	void makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny);
+	void endContact(Scene* scene, size_t i);
+};
+
+// The passes over YADE's objects, inline (always: their prefetches must reach the code of the engines that call them,
+// where tests/test_lean_path.py looks for them in the built plugin)
+namespace lean_state_detail {
+	inline void checkDisk(const Body& b)
+	{
+		if (!dynamic_cast<const Sphere*>(b.shape.get()) || !dynamic_cast<const CohesiveTensileMat*>(b.material.get()))
+			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(b.getId())
+			                         + " is not a Sphere of CohesiveTensileMat; use InteractionLoop for other bodies.");
+		if (b.state->pos[2] != 0)
+			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(b.getId()) + " is out of the plane z = 0.");
+	}
+	inline Real radiusOf(const Body& b)
+	{
+		const auto* s = dynamic_cast<const Sphere*>(b.shape.get());
+		return s ? s->radius : 0; // the integrator alone moves other shapes too (the contact loop checks them)
+	}
+}
+
+inline void LeanState::readBodies(Scene* scene, bool disksOnly)
+{
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
+	const size_t                         n      = bodies.size();
+	if (disksOnly && n != checkedBodies) { // every body once (the casts below are static), then each new contact
+		for (const auto& b : bodies)
+			if (b) lean_state_detail::checkDisk(*b);
+		checkedBodies = n;
+	}
+	disks.resize(n);
+	motion.resize(n);
+	firstBoxIter = -1;
+	bool first   = true;
+	for (size_t id = 0; id < n; id++) {
+		prefetchForIntegration(bodies, id);
+		const Body* b = bodies[id].get();
+		if (!b) {
+			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };
+			continue;
+		}
+		const State&    st  = *b->state;
+		const Vector3r& pos = st.se3.position; // st.pos, without the load of the reference (prefetch_bodies.h)
+		disks[id]           = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], lean_state_detail::radiusOf(*b) };
+		Motion& m           = motion[id];
+		m.z                 = pos[2];
+		m.vz                = st.vel[2];
+		m.ori               = st.se3.orientation;
+		m.mass              = st.mass;
+		m.inertiaZ          = st.inertia[2];
+		m.blockedDOFs       = unsigned(st.blockedDOFs);
+		m.clump             = b->isClump() || b->isClumpMember();
+		m.dynamic           = b->isDynamic();
+		m.bounded           = bool(b->bound);
+		if (m.bounded) {
+			const Bound& bound = *b->bound;
+			m.refPos           = bound.refPos;
+			m.sweep            = bound.sweepLength;
+			m.halfWidth        = 0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength;
+			if (first) firstBoxIter = bound.lastUpdateIter;
+			first = false;
+		}
+	}
+}
+
+inline void LeanState::readContacts(Scene* scene)
+{
+	InteractionContainer& container = *scene->interactions;
+	const size_t          n         = container.size();
+	contacts.resize(n);
+	outcomes.resize(n);
+	handles.resize(n);
+	for (size_t i = 0; i < n; i++) {
+		if (i + 8 < n) { // what is read below, eight ahead: the interaction's ids, image and parts, the physics' values
+			const Interaction& ahead = *container[i + 8];
+			__builtin_prefetch(&ahead.getId1());
+			__builtin_prefetch(&ahead.cellDist);
+			if (const CohesiveTensilePhys* p = handles[i + 8].phys) {
+				__builtin_prefetch(&p->kn);
+				__builtin_prefetch(&p->shearForce);
+				__builtin_prefetch(&p->frictionCoeff);
+			}
+		}
+		const shared_ptr<Interaction>& I = container[i];
+		const Handle&                  h = handles[i];
+		// where the container holds another interaction at this index (the collider adds at the end; an erase moves
+		// the last one into the gap), or the interaction another geometry or physics: loaded anew
+		if (h.I != I || I->geom.get() != static_cast<IGeom*>(h.geom) || I->phys.get() != static_cast<IPhys*>(h.phys)) loadContact(i, I);
+		else
+			refresh(i);
+	}
+}
+
+inline void LeanState::writeBodies(Scene* scene) const
+{
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
+	const size_t                         n      = std::min(bodies.size(), disks.size());
+	for (size_t id = 0; id < n; id++) {
+		prefetchForIntegration(bodies, id);
+		const Body* b = bodies[id].get();
+		if (!b || disks[id].radius < 0) continue;
+		State&        s = *b->state;
+		const Disk&   d = disks[id];
+		const Motion& m = motion[id];
+		s.se3.position  = Vector3r(d.x, d.y, m.z);
+		s.se3.orientation = m.ori;
+		s.vel           = Vector3r(d.vx, d.vy, m.vz);
+		s.angVel[2]     = d.spin;
+	}
+}
+
+} // namespace yade

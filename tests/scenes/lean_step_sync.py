@@ -1,0 +1,102 @@
+# The lean engines inside a LeanStep (their own arrays between steps) against the same engines at the top level
+# (YADE's objects read and written every step), from the same dense cohesive sheared cell, through what may read or
+# change YADE's objects while the arrays hold the state. Cases:
+#   pyrunner:     a PyRunner every 37 steps reads the positions, slows some disks and, once, doubles the cohesion of
+#                 the contacts, in the middle of one O.run;
+#   between_runs: the same changes made from Python between two O.run calls, and O.step() calls in between;
+#   save_load:    O.saveTmp / O.loadTmp between two runs;
+#   add_body:     a disk added between two runs.
+# Prints RESULT with the largest differences (bit for bit: 0) and what the PyRunner saw.
+import json
+import math
+import random
+import sys
+
+from yade import O
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
+
+from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
+from disks import disk
+
+p = json.loads(sys.argv[1])
+case, n, steps = p['case'], p.get('n', 225), p.get('steps', 1200)
+KN = 1e4
+seen = []
+
+
+def meddle():
+    """What a PyRunner or a user may do: read positions, slow some disks, double the contacts' cohesion once."""
+    seen.append(sum(b.state.pos[0] + b.state.pos[1] for b in O.bodies))
+    for b in list(O.bodies)[::17]:
+        b.state.vel = b.state.vel * 0.9
+        b.state.angVel = b.state.angVel * 0.5
+    if len(seen) == 5:
+        for i in O.interactions:
+            if i.isReal:
+                i.phys.pullOff *= 2
+
+
+def build(own_arrays):
+    O.reset()
+    seen.clear()
+    rng = random.Random(3)
+    side = int(math.ceil(math.sqrt(n)))
+    spacing = 0.98
+    O.periodic = True
+    O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
+    O.cell.homoDeform = 1
+    mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=5.0))
+    O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, 0.5 * spacing + (k // side) * spacing),
+                          0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+    for b in O.bodies:
+        b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
+        b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
+    extra = [PlaneShearController(pressure=1.0, gp=100.0, shearRate=0.05, label='ctrl')]
+    if case == 'pyrunner':
+        extra.append(PyRunner(iterPeriod=37, command='meddle()', label='meddler'))
+    set_engines(cohesive_engines(extra=extra), own_arrays=own_arrays)
+    O.dt = collision_time(KN, 0.1, 0.32) / 50
+    O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
+    if case == 'pyrunner':
+        O.run(steps, True)
+    elif case == 'between_runs':
+        O.run(steps // 2, True)
+        meddle()
+        for _ in range(3):
+            O.step()
+        meddle()
+        meddle()
+        meddle()
+        meddle()  # the fifth: the cohesion doubles
+        O.run(steps - steps // 2 - 3, True)
+    elif case == 'save_load':
+        O.run(steps // 2, True)
+        O.saveTmp('middle')
+        O.loadTmp('middle')
+        O.run(steps - steps // 2, True)
+    elif case == 'add_body':
+        O.run(steps // 2, True)
+        # in the gap above the top row, so that it comes into contact during the second run
+        O.bodies.append(disk((0.3 * side * spacing, side * spacing - 0.05), 0.4, O.materials[0]))
+        O.bodies[-1].state.vel = Vector3(0, -0.5, 0)
+        O.run(steps - steps // 2, True)
+    ctrl = next(e for e in scene_engines() if isinstance(e, PlaneShearController))
+    return {'bodies': [(b.state.pos, b.state.vel, b.state.angVel, b.state.ori, O.forces.f(b.id), O.forces.t(b.id)) for b in O.bodies],
+            'contacts': sorted((i.id1, i.id2, i.geom.penetrationDepth, i.phys.shearForce[0], i.phys.normalForce[1])
+                               for i in O.interactions if i.isReal),
+            'stress': ctrl.stress, 'seen': list(seen), 'syncs': O.engines[0].syncs if own_arrays else None,
+            'iter': O.iter}
+
+
+flat, arrays = build(False), build(True)
+diff = {k: max(max(abs(a[k][j] - b[k][j]) for j in range(3)) for a, b in zip(flat['bodies'], arrays['bodies']))
+        for k in (0, 1, 2, 4, 5)}
+print('RESULT ' + json.dumps({
+    'dpos': diff[0], 'dvel': diff[1], 'dspin': diff[2], 'dforce': diff[4], 'dtorque': diff[5],
+    'dori': max(abs(a[3][j] - b[3][j]) for a, b in zip(flat['bodies'], arrays['bodies']) for j in range(4)),
+    'bodies': [len(flat['bodies']), len(arrays['bodies'])], 'iter': [flat['iter'], arrays['iter']],
+    'contacts_same': flat['contacts'] == arrays['contacts'], 'contacts': len(flat['contacts']),
+    'dstress': (flat['stress'] - arrays['stress']).maxAbsCoeff(), 'seen_same': flat['seen'] == arrays['seen'],
+    'seen': len(flat['seen']), 'syncs': arrays['syncs'],
+    'vmax': max(b[1].norm() for b in flat['bodies'])}))

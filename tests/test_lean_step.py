@@ -1,0 +1,58 @@
+"""LeanStep keeps the disks and contacts in arrays of its own between steps (docs/lean_state.md). Against the same
+lean engines at the top level, which read and write YADE's objects every step, the trajectory must be the same bit
+for bit (the same floating-point operations in the same order) through everything that reads or changes YADE's
+objects while the arrays hold the state: a PyRunner in the middle of a run, edits between runs, O.step(),
+O.saveTmp/O.loadTmp, a body added. A missed write-back shows at once (the PyRunner sees stale positions, a change is
+lost); a missed read-back too (an edit has no effect). tests/test_lean_path.py checks the same path against YADE's
+stock engines."""
+import pytest
+
+
+def assert_bit_for_bit(r):
+    assert r['bodies'][0] == r['bodies'][1] and r['iter'][0] == r['iter'][1]
+    for k in ('dpos', 'dvel', 'dspin', 'dori', 'dforce', 'dtorque', 'dstress'):
+        assert r[k] == 0, (k, r[k])
+    assert r['contacts_same'] and r['contacts'] > 100
+
+
+def test_pyrunner_that_reads_positions_and_changes_velocities_and_cohesion_mid_run_sees_and_sets_exact_state(scene):
+    r = scene('lean_step_sync.py', {'case': 'pyrunner'})
+    print(r)
+    assert r['seen'] == 1200 // 37 and r['seen_same']  # what it read: the exact positions, every time
+    assert_bit_for_bit(r)
+    assert r['syncs'] < 0.3 * 1200  # the arrays are written back around the PyRunner and the collider, not every step
+
+
+def test_changes_between_two_runs_and_single_steps_reach_the_next_step(scene):
+    r = scene('lean_step_sync.py', {'case': 'between_runs'})
+    print(r)
+    assert r['seen'] == 5 and r['seen_same']
+    assert_bit_for_bit(r)
+
+
+def test_save_and_load_between_runs_continue_the_same_trajectory(scene):
+    r = scene('lean_step_sync.py', {'case': 'save_load'})
+    print(r)
+    assert_bit_for_bit(r)
+
+
+def test_a_disk_added_between_runs_is_moved_and_touched(scene):
+    r = scene('lean_step_sync.py', {'case': 'add_body'})
+    print(r)
+    assert r['bodies'][0] == 226
+    assert_bit_for_bit(r)
+
+
+@pytest.mark.parametrize('case', ['shear', 'shear_flip', 'incline'])
+def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
+    # the scenes of tests/test_lean_path.py (shear cell with its controller; the same cell flipping, which changes
+    # every interaction's periodic image in the scene's prologue and must reach the collider inside the LeanStep;
+    # incline with a fixed base, gravity and a ForceEngine and permanent forces), run by a LeanStep and by the same
+    # engines at the top level (measured before the LeanStep was a Collider for Cell.flipCell: 5e-13 after the flip)
+    a = scene('lean_vs_stock.py', {'case': case, 'pullOff': 5 if case == 'shear_flip' else 10,
+                                   'steps': 2400 if case == 'shear_flip' else 1000, 'forces': case == 'incline', 'compare': 'flat'})
+    print(a)
+    assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0 and a['dstress'] == 0
+    assert a['contacts'][0] == a['contacts'][1] > 100
+    if case == 'shear_flip':
+        assert a['tilt'][0] < 0 and a['tilt'][1] == a['tilt'][0]  # it flipped
