@@ -55,9 +55,17 @@ def no_gap_no_repeat(out, end):
     return bool(np.all(np.diff(strain) > 0) and np.max(np.diff(strain)) < 0.015 and abs(strain[-1] - end) < 0.02)
 
 
+# After its first resume a killed run is another realisation of the flow, not the uninterrupted one: the two agree
+# within the spread of mu* between realisations. Measured over 10 seeds at these settings (2026-12-17): mu* from
+# 0.441 to 0.565, standard deviation 0.033, while the block errors (0.013-0.025) underestimate it 1.7 times on 3.5
+# strain units of 100 disks; the default seed's 0.565 is the highest of the ten.
+SPREAD_BETWEEN_REALISATIONS = 0.033
+
+
 def agree(a, b):
     ma, mb = (json.loads((o / 'summary.json').read_text())['mu_star'] for o in (a, b))
-    return abs(ma['mean'] - mb['mean']) < 3 * np.hypot(ma['err'], mb['err']), ma, mb
+    scale = max(np.hypot(ma['err'], mb['err']), np.sqrt(2) * SPREAD_BETWEEN_REALISATIONS)
+    return abs(ma['mean'] - mb['mean']) < 3 * scale, ma, mb
 
 
 def test_killed_five_times_at_random_then_rerun_gives_a_whole_series_and_the_same_mu(uninterrupted, tmp_path):
