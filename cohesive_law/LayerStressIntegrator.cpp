@@ -17,38 +17,31 @@ void LayerStressIntegrator::validate() const
 	cohesive_tensile::require_range(every >= 1, "LayerStressIntegrator", "every", every, ">= 1");
 }
 
-void LayerStressIntegrator::action()
+// One sample: bodies(visit) calls visit(id, x, y, dynamic, mass, vx, vy) for each body, contacts(visit) calls
+// visit(id1, id2, cellDist, fx, fy) for each real contact with its force on body 2; the sums are made here, the same
+// arithmetic in the same order whether they come from YADE's objects (action) or from LeanStep's arrays.
+template <class Bodies, class Contacts> void LayerStressIntegrator::addSample(size_t nBodies, Bodies&& bodies, Contacts&& contacts)
 {
-	if (scene->iter % every) return;
 	const size_t n = static_cast<size_t>(layers);
 	for (auto* v : { &sxxIntegral, &syyIntegral, &sxyIntegral })
 		if (v->size() != n) v->assign(n, 0);
 	auto layerOf = [&](Real y) { return layer_stress::layer_of<Real>((y - origin) / thickness, layers); };
-
-	// One pass over the bodies into compact arrays (positions of all, for the contacts; mass, velocity and layer of
-	// the dynamic ones in the layers), read again from there: the Body and State heap objects are read once per
-	// step, not three times (this engine took as long as the contact loop, measured). State::pos is a reference
-	// into se3 (a dependent load): se3.position is read instead. Same arithmetic, in the same order, as before.
-	auto& bodies = *scene->bodies;
-	posX.resize(bodies.size());
-	posY.resize(bodies.size());
+	// positions of all bodies (for the contacts); mass, velocity and layer of the dynamic ones in the layers
+	posX.resize(nBodies);
+	posY.resize(nBodies);
 	grains.clear();
 	std::vector<Real> mass(n, 0), momX(n, 0), momY(n, 0);
-	for (const auto& b : bodies) {
-		if (!b) continue;
-		const State& s = *b->state;
-		const Real   y = s.se3.position[1];
-		posX[b->getId()] = s.se3.position[0];
-		posY[b->getId()] = y;
-		if (!b->isDynamic()) continue;
+	bodies([&](size_t id, Real x, Real y, bool dynamic, Real m, Real vx, Real vy) {
+		posX[id] = x;
+		posY[id] = y;
+		if (!dynamic) return;
 		const int j = layerOf(y);
-		if (j < 0) continue;
-		const Real m = s.mass, vx = s.vel[0], vy = s.vel[1];
+		if (j < 0) return;
 		mass[j] += m;
 		momX[j] += m * vx;
 		momY[j] += m * vy;
 		grains.push_back({ m, vx, vy, j });
-	}
+	});
 	// kinetic part: velocities relative to each layer's mean velocity
 	const Real dt = scene->dt * every; // the weight of this sample
 	for (const Grain& g : grains) {
@@ -62,28 +55,70 @@ void LayerStressIntegrator::action()
 	// contact part
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r h        = periodic ? scene->cell->hSize : Matrix3r::Zero();
-	for (const auto& I : *scene->interactions) {
-		if (!I->isReal()) continue;
-		const Body::id_t id1 = I->getId1(), id2 = I->getId2();
-		const Real       p1x = posX[id1], p1y = posY[id1];
-		Real             lx = posX[id2] - p1x, ly = posY[id2] - p1y;
+	contacts([&](Body::id_t id1, Body::id_t id2, const Vector3i& c, Real f0, Real f1) {
+		const Real p1x = posX[id1], p1y = posY[id1];
+		Real       lx = posX[id2] - p1x, ly = posY[id2] - p1y;
 		if (periodic) { // Cell::intrShiftPos: hSize * cellDist (z: 0 in the plane)
-			const Vector3i& c  = I->cellDist;
-			const Real      c0 = c[0], c1 = c[1], c2 = c[2];
+			const Real c0 = c[0], c1 = c[1], c2 = c[2];
 			lx += h(0, 0) * c0 + h(0, 1) * c1 + h(0, 2) * c2;
 			ly += h(1, 0) * c0 + h(1, 1) * c1 + h(1, 2) * c2;
 		}
-		const auto* phys = static_cast<const NormShearPhys*>(I->phys.get());
-		const Real  fx   = (phys->normalForce[0] + phys->shearForce[0]) * dt; // on body 2
-		const Real  fy   = (phys->normalForce[1] + phys->shearForce[1]) * dt;
-		const Real  lo = (p1y - origin) / thickness, hi = lo + ly / thickness;
+		const Real fx = f0 * dt, fy = f1 * dt; // on body 2
+		const Real lo = (p1y - origin) / thickness, hi = lo + ly / thickness;
 		layer_stress::branch_shares<Real>(lo, hi, layers, [&](int j, Real w) {
 			sxxIntegral[j] += w * fx * lx;
 			syyIntegral[j] += w * fy * ly;
 			sxyIntegral[j] += w * fx * ly;
 		});
-	}
+	});
 	timeIntegral += dt;
+}
+
+void LayerStressIntegrator::action()
+{
+	if (!samplesNow()) return;
+	// from YADE's objects: the Body and State heap objects read once (State::pos is a reference into se3, a dependent
+	// load: se3.position is read instead)
+	auto& bodies = *scene->bodies;
+	addSample(
+	        bodies.size(),
+	        [&](auto&& visit) {
+		        for (const auto& b : bodies) {
+			        if (!b) continue;
+			        const State& s = *b->state;
+			        visit(size_t(b->getId()), s.se3.position[0], s.se3.position[1], b->isDynamic(), s.mass, s.vel[0], s.vel[1]);
+		        }
+	        },
+	        [&](auto&& visit) {
+		        for (const auto& I : *scene->interactions) {
+			        if (!I->isReal()) continue;
+			        const auto* phys = static_cast<const NormShearPhys*>(I->phys.get());
+			        visit(I->getId1(), I->getId2(), I->cellDist, phys->normalForce[0] + phys->shearForce[0], phys->normalForce[1] + phys->shearForce[1]);
+		        }
+	        });
+}
+
+void LayerStressIntegrator::sampleArrays(const LeanState& state)
+{
+	if (!samplesNow()) return;
+	addSample(
+	        state.disks.size(),
+	        [&](auto&& visit) {
+		        for (size_t id = 0; id < state.disks.size(); id++) {
+			        const LeanState::Disk&   d = state.disks[id];
+			        const LeanState::Motion& m = state.motion[id];
+			        if (d.radius < 0) continue;
+			        visit(id, d.x, d.y, m.dynamic, m.mass, d.vx, d.vy);
+		        }
+	        },
+	        [&](auto&& visit) { // this step's contacts, as the contact step left them (CohesiveTensilePhys: N n and T)
+		        for (size_t i = 0; i < state.contacts.size(); i++) {
+			        const LeanState::Contact& c = state.contacts[i];
+			        if (!c.real) continue;
+			        const Real N = state.outcomes[i].N;
+			        visit(c.id1, c.id2, c.cellDist, N * c.nx + c.tx, N * c.ny + c.ty);
+		        }
+	        });
 }
 
 } // namespace yade

@@ -3,6 +3,8 @@
 // balance. The sharing rule is a pure function in layer_stress_kernel.h.
 #pragma once
 
+#include "LeanState.hpp"
+
 #include <core/GlobalEngine.hpp>
 #include <lib/base/Math.hpp>
 
@@ -18,8 +20,13 @@ class LayerStressIntegrator : public GlobalEngine {
 	std::vector<Real>  posX, posY; // per body id, this step (scratch, not saved)
 	std::vector<Grain> grains;     // the dynamic bodies in the layers, this step
 
+	template <class Bodies, class Contacts> void addSample(size_t nBodies, Bodies&& bodies, Contacts&& contacts);
+
 public:
 	void action() override;
+	bool samplesNow() const { return scene->iter % every == 0; }
+	// a sample from LeanStep's arrays, after its contact step (the same sums as action() makes from YADE's objects)
+	void sampleArrays(const LeanState& state);
 	void validate() const;
 	void postLoad(LayerStressIntegrator&) { validate(); }
 	// clang-format off

@@ -165,6 +165,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	loads.assign(nBodies, Load { 0, 0, 0 });
 	loadsIter     = scene->iter;
 	loadsInForces = false;
+	outcomesIter  = scene->iter;
 	// the kinetic stress relative to the mean flow about the centre of mass (see PlaneShearController): with
 	// u = v - velGrad x, sum m v' v'^T = sum m u u^T - M u_cm u_cm^T
 	const bool kinetic = sumStress && periodic;

@@ -73,6 +73,7 @@ struct LeanState {
 	};
 	std::vector<Contact> contacts;
 	std::vector<Outcome> outcomes;
+	long                 outcomesIter = -1; // the step of the outcomes, if the contacts were not read again since
 	std::vector<Handle>  handles;
 
 	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat
@@ -174,6 +175,7 @@ inline void LeanState::readContacts(Scene* scene)
 	contacts.resize(n);
 	outcomes.resize(n);
 	handles.resize(n);
+	outcomesIter = -1;
 	for (size_t i = 0; i < n; i++) {
 		if (i + 8 < n) { // what is read below, eight ahead: the interaction's ids, image and parts, the physics' values
 			const Interaction& ahead = *container[i + 8];

@@ -97,7 +97,11 @@ void LeanStep::action()
 				ran = e->isActivated();
 				if (ran) e->action(); // the cell and the contact loop's stress sums only
 			} else if (auto* layers = dynamic_cast<LayerStressIntegrator*>(e.get())) {
-				ran = scene->iter % layers->every == 0 && runForeign(*e); // it does nothing at the other steps
+				// from the arrays after this step's contact step (else from the objects); nothing at the other steps
+				if (!layers->samplesNow()) ran = false;
+				else if (state.outcomesIter == scene->iter) layers->sampleArrays(state);
+				else
+					ran = runForeign(*e);
 			} else
 				ran = runForeign(*e);
 			if (timing && ran) {

@@ -15,7 +15,7 @@ import sys
 
 from yade import O
 from yade.minieigenHP import Matrix3, Vector3
-from yade.wrapper import CohesiveTensileMat, ForceEngine, PlaneShearController
+from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController
 
 from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk
@@ -44,6 +44,8 @@ def build(lean, own_arrays=True):
         O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, 4 * side * spacing, 0, 0, 0, 3)
         O.bodies.append([disk(((k + 0.5) * spacing, 0), 0.5, mat, fixed=True) for k in range(side)])
         gravity = (KN * 1e-4 * math.sin(math.radians(30)), -KN * 1e-4 * math.cos(math.radians(30)), 0)
+        # the incline's layer stress, sampled every 3 steps (from the lean arrays inside a LeanStep)
+        extra = [LayerStressIntegrator(origin=0.5, thickness=1.0, layers=4 * side, every=3, label='layers')]
         y0 = 1.0
     O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, y0 + (k // side) * spacing),
                           0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
@@ -78,16 +80,20 @@ def build(lean, own_arrays=True):
     else:
         O.run(steps, True)
     stress = scene_engines()[3].stress if case.startswith('shear') else Matrix3.Zero
-    return ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
+    layers = next((e for e in scene_engines() if isinstance(e, LayerStressIntegrator)), None)
+    layer_sums = list(layers.sxxIntegral) + list(layers.syyIntegral) + list(layers.sxyIntegral) if layers else [0.0]
+    return layer_sums, ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
             sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0])
 
 
 # compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
-stock, lean = (build(True, own_arrays=False) if p.get('compare') == 'flat' else build(False)), build(True)
+(stock_layers, stock), (lean_layers, lean) = (build(True, own_arrays=False) if p.get('compare') == 'flat' else build(False)), build(True)
 dpos = max((a[0] - b[0]).norm() for a, b in zip(stock[0], lean[0]))
 dvel = max((a[1] - b[1]).norm() for a, b in zip(stock[0], lean[0]))
 dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))
 vmax = max(a[1].norm() for a in stock[0])
 print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax': vmax,
                               'dstress': (stock[1] - lean[1]).maxAbsCoeff(), 'stress_yy': stock[1][1, 1],
-                              'contacts': [stock[2], lean[2]], 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]]}))
+                              'contacts': [stock[2], lean[2]],
+                              'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
+                              'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]]}))
