@@ -2,7 +2,8 @@
 # path or YADE's stock engines; flat: the lean engines at the top level, reading and writing YADE's objects every
 # step, as before LeanStep): disk-steps per second of CPU in a steady cohesionless 2D cell sheared
 # at I = 0.05 under P = 1, started from the cell of bench/prepare_cell.py (the same as bench/lammps_shear.py).
-# Usage: bin/yade -j 1 -n -x bench/shear_throughput.py N [STEPS] [lean|flat|stock]
+# Usage: bin/yade -j 1 -n -x bench/shear_throughput.py N [STEPS] [lean|flat|stock] [VERLET]
+# (VERLET: the collider's sweep distance in units of the smallest radius, default 0.1 as the scenes')
 import sys
 import time
 
@@ -15,8 +16,9 @@ n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
 path = sys.argv[3] if len(sys.argv) > 3 else 'lean'
 lean = path != 'stock'
+verlet = float(sys.argv[4]) if len(sys.argv) > 4 else 0.1
 cell = load_cell(n)
-ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean')
+ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean', verlet=verlet)
 O.run(1000, True)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
@@ -24,4 +26,4 @@ cpu, wall = time.process_time() - t0, time.perf_counter() - w0
 contacts = sum(1 for i in O.interactions if i.isReal)
 engine = {'lean': 'yade', 'flat': 'yade-flat', 'stock': 'yade-stock'}[path]
 print(f'RESULT engine={engine} n={n} threads={O.numThreads} disk_steps_per_s={n * steps / cpu:.0f} disk_steps_per_wall_s={n * steps / wall:.0f} '
-      f'contacts_per_disk={contacts / n:.2f} height={O.cell.hSize[1, 1]:.2f} syy={ctrl.stress[1, 1]:.3f}')
+      f'verlet={verlet} contacts_per_disk={contacts / n:.2f} height={O.cell.hSize[1, 1]:.2f} syy={ctrl.stress[1, 1]:.3f}')

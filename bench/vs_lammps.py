@@ -29,11 +29,11 @@ VENV = Path(os.environ.get('BENCH_VENV', Path.home() / '.cache' / 'cohesive-flow
 ENGINES = ('yade', 'yade-flat', 'yade-stock', 'lammps', 'lammps-hooke')
 
 
-def run(engine, n, steps):
+def run(engine, n, steps, verlet=0.1):
     env = {**os.environ, 'OMP_NUM_THREADS': '1'}
     if engine.startswith('yade'):
         cmd = [str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/shear_throughput.py', str(n), str(steps)]
-        cmd += {'yade': [], 'yade-flat': ['flat'], 'yade-stock': ['stock']}[engine]
+        cmd += [{'yade': 'lean', 'yade-flat': 'flat', 'yade-stock': 'stock'}[engine], str(verlet)]
     else:
         if not (VENV / 'bin' / 'python').exists():
             raise SystemExit(f'no LAMMPS wheel in {VENV}: run make bench-deps')
@@ -69,6 +69,8 @@ def main():
     ap.add_argument('--n', type=int, nargs='+', default=[1000, 4000])
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=5000)
+    ap.add_argument('--verlet', type=float, default=0.1,
+                    help="our collider's sweep distance in units of the smallest radius (0.5: LAMMPS's skin of 0.2 d)")
     ap.add_argument('--csv', default=None)
     ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES), help='which to run (default: all)')
     ap.add_argument('--together', action='store_true',
@@ -91,9 +93,9 @@ def main():
         for rep in range(a.repeats):
             if a.together:
                 with ThreadPoolExecutor(len(a.engines)) as pool:
-                    results = list(pool.map(lambda e: run(e, n, a.steps), a.engines))
+                    results = list(pool.map(lambda e: run(e, n, a.steps, a.verlet), a.engines))
             else:
-                results = [run(e, n, a.steps) for e in a.engines]
+                results = [run(e, n, a.steps, a.verlet) for e in a.engines]
             for r in results:
                 rows.append({**r, 'n': n, 'repeat': rep, 'together': a.together})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
