@@ -76,6 +76,8 @@ def main():
     ap.add_argument('--engines', nargs='+', choices=ENGINES, default=list(ENGINES))
     ap.add_argument('--csv', default='results/throughput_vs_n.csv')
     ap.add_argument('--from-log', help='rebuild the CSV and the figure from the lines a run printed')
+    ap.add_argument('--verlet', type=float, default=0.1,
+                    help="our collider's sweep distance in units of the smallest radius (0.5: LAMMPS's skin of 0.2 d)")
     a = ap.parse_args()
     if a.from_log:
         rows = [dict(kv.split('=', 1) for kv in line.split()) for line in Path(a.from_log).read_text().splitlines()
@@ -91,7 +93,7 @@ def main():
         steps = max(200, int(DISK_STEPS / n))
         for rep in range(a.repeats):
             for e in a.engines:
-                r = run(e, n, steps)
+                r = run(e, n, steps, a.verlet)
                 rows.append({**r, 'engine': e, 'n': n, 'steps': steps, 'repeat': rep})
                 print(' '.join(f'{k}={v}' for k, v in rows[-1].items()), flush=True)
         done.append(n)  # the CSV and the figure after each n: a long sweep stopped keeps what it measured
