@@ -19,6 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from common.incline_profiles import bulk_mask  # noqa: E402
+from common.run_io import series_file  # noqa: E402
 from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
@@ -122,7 +123,8 @@ def load_incline(roots):
             continue  # not an incline run
         s['dir'] = str(s_path.parent)
         profs = {}
-        steady_file, ramp_file = s_path.parent / 'profiles.csv', s_path.parent / 'profiles_ramp.csv'
+        # a run's own files, or their gzipped copies in a collected results directory (analysis.collect)
+        steady_file, ramp_file = series_file(s_path.parent, 'profiles.csv'), series_file(s_path.parent, 'profiles_ramp.csv')
         if steady_file.exists():
             data = np.genfromtxt(steady_file, delimiter=',', names=True)
             profs[s['params']['theta']] = {k: data[k] for k in data.dtype.names}

@@ -51,3 +51,18 @@ def test_collect_copies_summaries_and_gzipped_coarse_series_but_never_states(tmp
     data = read_csv(target / 'timeseries.csv.gz')
     assert len(data['time']) == 200
     assert collect(runs, results, every=10) == []  # unchanged: nothing to do
+
+
+def test_figures_read_the_incline_profiles_of_a_collected_run(tmp_path):
+    # a collected run holds profiles.csv.gz, not profiles.csv: the incline figures (Fig. 2c-f, Fig. 3) must read it
+    # (measured before the fix: the collected steady run at Bo = 0 gave an empty Fig. 3)
+    import gzip
+    import json
+    from analysis.figures import load_incline
+    run = tmp_path / 'incline' / 'steady_Bo0_theta21'
+    run.mkdir(parents=True)
+    (run / 'summary.json').write_text(json.dumps({'params': {'protocol': 'steady', 'theta': 21.0, 'Bo': 0.0, 'kappa': 1e4}}))
+    rows = 'y,v,I,eta,mu_star\n' + ''.join(f'{y + 0.5},{0.1 * y},0.1,0,0.38\n' for y in range(30))
+    (run / 'profiles.csv.gz').write_bytes(gzip.compress(rows.encode()))
+    [(summary, profs)] = load_incline([tmp_path / 'incline'])
+    assert list(profs) == [21.0] and len(profs[21.0]['y']) == 30 and profs[21.0]['v'][-1] == pytest.approx(2.9)
