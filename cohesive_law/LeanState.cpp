@@ -45,18 +45,10 @@ void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
 	if (!h.geom || !h.phys)
 		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(I->getId1()) + "+#" + std::to_string(I->getId2())
 		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
-	const CohesiveTensilePhys& p = *h.phys;
-	c.real                       = true;
-	c.kn                         = p.kn;
-	c.ks                         = p.ks;
-	c.zeta                       = p.zeta;
-	c.pullOff                    = p.pullOff;
-	c.mu                         = p.frictionCoeff;
-	c.prevHdot                   = p.prevHdot;
-	c.tx                         = p.shearForce[0];
-	c.ty                         = p.shearForce[1];
-	c.nx                         = h.geom->normal[0];
-	c.ny                         = h.geom->normal[1];
+	c.real = true;
+	c.nx   = h.geom->normal[0];
+	c.ny   = h.geom->normal[1];
+	refresh(i); // the physics' values
 }
 
 void LeanState::refresh(size_t i)
