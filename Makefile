@@ -94,9 +94,13 @@ time-to-answer: plugin
 	@[ -f runs/accuracy_cost/I0.1_eta30/base/summary.json ] || { echo "run 'make accuracy-cost' first (the warm start's source)"; exit 1; }
 	$(PYTHON) bench/time_to_answer.py runs/accuracy_cost/I0.1_eta30/base runs/time_to_answer results $(TARGET)
 
+# where the benchmarks' steady cells are kept (bench/dense_lattice.py reads the same variable)
+BENCH_CELLS ?= $(HOME)/.cache/cohesive-flows/bench_cells
+export BENCH_CELLS
+
 # Plane shear throughput, 1 and 2 threads, n = 1000 and 4000, interleaved.
 # (the lean path is serial; YADE's stock engines run on OpenMP threads: one run per core is the campaigns' way)
-bench-shear: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
+bench-shear: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.json
 	@for rep in 1 2 3; do for n in 1000 4000; do \
 	  OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/shear_throughput.py $$n 2>/dev/null | grep RESULT; \
 	  for j in 1 2; do OMP_NUM_THREADS=$$j bin/yade -j $$j -n -x bench/shear_throughput.py $$n 5000 stock 2>/dev/null | grep RESULT; done; \
@@ -108,11 +112,12 @@ bench-deps:
 	[ -x $(BENCH_VENV)/bin/python ] || $(PYTHON) -m venv --system-site-packages $(BENCH_VENV)
 	$(BENCH_VENV)/bin/pip install -q "lammps[mpi]==2025.7.22.2.0"
 
-# both engines start from the same steady sheared cell, made once by our scene (3 strain units)
-runs/bench_cells/cell_n%.json: | plugin
+# both engines start from the same steady sheared cell, made once by our scene (3 strain units), kept outside the
+# checkout (BENCH_CELLS, above)
+$(BENCH_CELLS)/cell_n%.json: | plugin
 	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/prepare_cell.py $* 3 2>&1 | grep RESULT
 
-bench-lammps: plugin runs/bench_cells/cell_n1000.json runs/bench_cells/cell_n4000.json
+bench-lammps: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.json
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps --together --repeats 5 --csv results/vs_lammps_together.csv
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps-hooke --together --repeats 5 --csv results/vs_lammps_hooke_together.csv

@@ -7,6 +7,7 @@ the throughput is that of a steady dense flow, not of a relaxing lattice.
 """
 import json
 import math
+import os
 import random
 from pathlib import Path
 
@@ -18,7 +19,8 @@ GP = 100.0      # gp / sqrt(m kn) = 1 for m = 1
 SHEAR_RATE = 0.05  # I = 0.05 at P = 1, m = 1, d = 1
 RESTITUTION, MU, KT_OVER_KN = 0.1, 0.4, 0.5
 DENSITY = 4 / math.pi  # a disk of diameter 1 has mass 1
-CELLS = Path(__file__).resolve().parents[1] / 'runs' / 'bench_cells'
+# outside the checkout (a cell of 16 000 disks takes a quarter of an hour to prepare), as the Makefile's BENCH_CELLS
+CELLS = Path(os.environ.get('BENCH_CELLS') or Path.home() / '.cache' / 'cohesive-flows' / 'bench_cells')
 
 
 def lattice(n, seed=1):

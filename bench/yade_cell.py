@@ -3,7 +3,7 @@ from yade import O
 from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
-from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, time_step
+from bench.dense_lattice import GP, KN, KT_OVER_KN, MU, RESTITUTION, SHEAR_RATE, save_cell, time_step
 from contact_engines import cohesive_engines, scene_engines, set_engines
 from disks import disk
 
@@ -29,3 +29,17 @@ def shear_cell(L, H, xy, disks, lean=True, own_arrays=True, verlet=0.1):
     O.cell.velGrad = shear
     scene_engines()[-1].prevVelGrad = shear  # the velocities already hold the mean flow
     return ctrl
+
+
+def save_steady_cell(n, ctrl, strain, **extra):
+    """The scene's disks as a benchmark cell (bench/dense_lattice.py): the tilt back into [-L/2, L/2] as LAMMPS keeps it,
+    each disk's image inside the cell with that image's velocity (Lees-Edwards)."""
+    O.cell.flipCell()
+    h = O.cell.hSize
+    disks = []
+    for b in O.bodies:
+        x = O.cell.wrap(b.state.pos)
+        v = b.state.vel + O.cell.velGrad * (x - b.state.pos)
+        disks.append([x[0], x[1], b.shape.radius, v[0], v[1], b.state.angVel[2]])
+    save_cell(n, {'L': h[0, 0], 'H': h[1, 1], 'xy': h[0, 1], 'strain': strain, 'syy': ctrl.stress[1, 1], 'disks': disks, **extra})
+    print(f'RESULT cell n={n} L={h[0, 0]:.3f} H={h[1, 1]:.3f} xy={h[0, 1]:.3f} syy={ctrl.stress[1, 1]:.3f}', flush=True)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace yade {
 
@@ -66,6 +67,62 @@ void LeanState::refresh(size_t i)
 	c.prevHdot                   = p.prevHdot;
 	c.tx                         = p.shearForce[0];
 	c.ty                         = p.shearForce[1];
+}
+
+void LeanState::readBoxes(Scene* scene)
+{
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
+	const size_t                         n      = std::min(bodies.size(), motion.size());
+	firstBoxIter                                = -1;
+	bool first                                  = true;
+	for (size_t id = 0; id < n; id++) {
+		const Body* b = bodies[id].get();
+		if (!b || disks[id].radius < 0) continue;
+		Motion& m = motion[id];
+		m.bounded = bool(b->bound);
+		if (!m.bounded) continue;
+		readBox(m, *b->bound, first);
+		first = false;
+	}
+}
+
+void LeanState::followContainer(Scene* scene)
+{
+	InteractionContainer& container = *scene->interactions;
+	const size_t          n = container.size(), old = contacts.size();
+	outcomesIter = -1;
+	size_t first = 0; // below it, every interaction is where it was
+	while (first < std::min(n, old) && container[first] == handles[first].I)
+		first++;
+	if (first == n && n == old) return;
+	// the entries whose interaction left their index (an erase moves the last interaction into the gap; the erased are
+	// dropped), by interaction, to be put where it is now
+	struct Entry {
+		Contact contact;
+		Outcome outcome;
+		Handle  handle;
+	};
+	std::unordered_map<const Interaction*, Entry> away;
+	for (size_t k = first; k < old; k++)
+		if (k >= n || container[k] != handles[k].I) {
+			const Interaction* I = handles[k].I.get();
+			away.emplace(I, Entry { contacts[k], outcomes[k], std::move(handles[k]) });
+			handles[k] = Handle { nullptr, nullptr, nullptr };
+		}
+	contacts.resize(n);
+	outcomes.resize(n);
+	handles.resize(n);
+	for (size_t i = first; i < n; i++) {
+		if (container[i] == handles[i].I) continue;
+		const auto it = away.find(container[i].get());
+		if (it == away.end()) { // new: a potential contact the collider found
+			loadContact(i, container[i]);
+			continue;
+		}
+		contacts[i] = it->second.contact;
+		outcomes[i] = it->second.outcome;
+		handles[i]  = std::move(it->second.handle);
+	}
 }
 
 void LeanState::writeContacts()

@@ -84,6 +84,19 @@ struct LeanState {
 	// the container -> contacts: an entry whose interaction, geometry or physics object changed is loaded anew, the
 	// others' image and physics values read again (a flip of the cell, Python); the normal stays the array's
 	[[gnu::always_inline]] void readContacts(Scene* scene);
+	// After the collider, which changes only the bodies' boxes and which interactions the container holds (where
+	// each interaction it keeps is, which it adds, which it erases): the boxes -> motion, and the entries follow their
+	// interactions to their new indices, unread; only the interactions it added are loaded
+	void readBoxes(Scene* scene);
+	void followContainer(Scene* scene);
+	// a body's box -> its motion (first: the first body with a box, whose box says when the boxes were made)
+	void readBox(Motion& m, const Bound& bound, bool first)
+	{
+		m.refPos    = bound.refPos;
+		m.sweep     = bound.sweepLength;
+		m.halfWidth = 0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength;
+		if (first) firstBoxIter = bound.lastUpdateIter;
+	}
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
 	// contacts and outcomes -> ScGeom and CohesiveTensilePhys
@@ -158,11 +171,7 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		m.dynamic           = b->isDynamic();
 		m.bounded           = bool(b->bound);
 		if (m.bounded) {
-			const Bound& bound = *b->bound;
-			m.refPos           = bound.refPos;
-			m.sweep            = bound.sweepLength;
-			m.halfWidth        = 0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength;
-			if (first) firstBoxIter = bound.lastUpdateIter;
+			readBox(m, *b->bound, first);
 			first = false;
 		}
 	}

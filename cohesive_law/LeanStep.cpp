@@ -8,6 +8,7 @@
 #include <core/Scene.hpp>
 #include <core/Timing.hpp>
 #include <pkg/common/ForceResetter.hpp>
+#include <pkg/common/InsertionSortCollider.hpp>
 
 #include <cmath>
 
@@ -65,6 +66,16 @@ bool LeanStep::runForeign(Engine& e)
 	return true;
 }
 
+bool LeanStep::runCollider(Collider& collider)
+{
+	if (!collider.isActivated()) return false;
+	state.writeBodies(scene); // it boxes the bodies where they are; their contacts' objects it does not read
+	collider.action();
+	state.readBoxes(scene);
+	state.followContainer(scene);
+	return true;
+}
+
 void LeanStep::invalidatePersistentData()
 {
 	for (const auto& e : engines)
@@ -91,6 +102,8 @@ void LeanStep::action()
 				if (loop->sumStress) loop->setStressSums(sums, scene->iter);
 			} else if (auto* newton = dynamic_cast<DiskNewtonIntegrator*>(e.get())) {
 				state.integrate(scene, *newton);
+			} else if (auto* collider = dynamic_cast<InsertionSortCollider*>(e.get())) {
+				ran = runCollider(*collider);
 			} else if (dynamic_cast<ForceResetter*>(e.get())) { // the force container only
 				e->action();
 			} else if (dynamic_cast<PlaneShearController*>(e.get()) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) {

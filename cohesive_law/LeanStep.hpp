@@ -25,6 +25,9 @@ class LeanStep : public Collider {
 	void      writeAll();
 	bool      lastStepOfRun() const;
 	bool      runForeign(Engine& e); // false: it was not activated
+	// YADE's InsertionSortCollider changes the boxes and the container only: the bodies are written for it, and after it
+	// the boxes read and the contacts' entries moved with their interactions, without reading the objects back
+	bool runCollider(Collider& collider);
 
 public:
 	void action() override;
