@@ -2,9 +2,9 @@
 styles (pair granular, gran/hooke/history), on the benchmark cell (bench/prepare_cell.py) at each n.
 
 The engines of a repeat run in turn (lean, stock, granular, hooke, lean, ...), so that the host's load
-hits them alike; each run does about DISK_STEPS disk-steps. A cell is prepared once per n, sheared for
-3 strain units up to n = 4000 and for the same number of disk-steps above (the bench measures the cost of
-a step of a dense sheared packing, which it is after a fraction of a strain unit from the lattice).
+hits them alike; each run does about DISK_STEPS disk-steps. A cell is prepared once per n (kept in BENCH_CELLS):
+from the lattice, sheared for 3 strain units, up to n = 4000; above, 2 x 2 copies of the cell of n / 4 sheared for
+0.5 strain units (bench/tile_cell.py).
 Writes a CSV (every run) and a figure (medians, and the cost per disk-step relative to n = 1000).
     python3 bench/throughput_vs_n.py [--n 250 1000 4000 16000 64000] [--repeats 2] [--csv results/throughput_vs_n.csv]
     python3 bench/throughput_vs_n.py --from-log LOG [--csv ...]   (the CSV and figure from a run's printed lines)
@@ -28,14 +28,18 @@ LABELS = {'yade': 'ours (lean 2D path, LeanStep)', 'yade-flat': 'ours, lean engi
 
 
 def prepare(n):
+    """The cell of n disks: from the lattice up to n = 4000 (3 strain units), above by tiling the cell of n / 4
+    (bench/tile_cell.py: 2 x 2 copies sheared 0.5 strain units, minutes where the lattice would take hours)."""
     if (CELLS / f'cell_n{n}.json').exists():
         return
-    strain = min(3.0, 3.0 * 4000 / n)
+    tiled = n > 4000 and n % 4 == 0
+    if tiled:
+        prepare(n // 4)
+    args = ['bench/tile_cell.py', str(n // 4), '0.5'] if tiled else ['bench/prepare_cell.py', str(n), '3']
     env = {**os.environ, 'OMP_NUM_THREADS': '1'}
-    out = subprocess.run([str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', 'bench/prepare_cell.py', str(n), str(strain)],
-                         cwd=REPO, env=env, capture_output=True, text=True)
+    out = subprocess.run([str(REPO / 'bin' / 'yade'), '-j', '1', '-n', '-x', *args], cwd=REPO, env=env, capture_output=True, text=True)
     if out.returncode or not (CELLS / f'cell_n{n}.json').exists():
-        raise SystemExit(f'prepare_cell n={n} failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}')
+        raise SystemExit(f'{args[0]} for n={n} failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}')
 
 
 def figure(rows, ns, engines, path):

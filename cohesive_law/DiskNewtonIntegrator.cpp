@@ -13,18 +13,21 @@ namespace yade {
 
 YADE_PLUGIN((DiskNewtonIntegrator));
 
-Real DiskNewtonIntegrator::skewGrowthSinceBoxes(const Cell& cell, bool boxesMadeNow)
+DiskNewtonIntegrator::BoxTest DiskNewtonIntegrator::boxTest(const Cell& cell, Real dt, bool boxesMadeNow)
 {
-	// the boxes are made for all bodies at once, by the collider before this engine (LeanState::firstBoxIter tells when)
-	const Vector3r& cos = cell.getCos();
-	if (boxesMadeNow) cosAtBoxes = cos;
-	if (std::isnan(cosAtBoxes[0])) return std::numeric_limits<Real>::infinity(); // boxes of unknown age: run the collider
-	Real growth = 0;
-	for (int axis = 0; axis < 3; axis++) { // an axis gets 0.5 (1/cos - 1) from each of the two skew cosines not its own
-		const int i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
-		growth       = math::max(growth, Real(0.5 * (1 / cos[i1] - 1 / cosAtBoxes[i1] + 1 / cos[i2] - 1 / cosAtBoxes[i2])));
+	// the boxes are made for all bodies at once, by the collider before this engine (LeanState::firstBoxIter tells when),
+	// in the cell of this step
+	if (boxesMadeNow) {
+		boxCell      = cell.hSize;
+		boxUnshear   = cell.getUnshearTrsf();
+		boxCellKnown = true;
 	}
-	return growth;
+	if (!boxCellKnown) return BoxTest { false, Matrix3r::Identity(), Matrix3r::Identity(), 0 };
+	// the cell of the next step's contacts: Scene's prologue integrates it with this velGrad (Cell::integrateAndUpdate)
+	const Matrix3r next = cell.hSize + dt * cell.velGrad * cell.hSize;
+	const Matrix3r A    = next * boxCell.inverse();
+	const Matrix3r G    = boxUnshear * (A - Matrix3r::Identity()) * boxUnshear.inverse();
+	return BoxTest { true, A, boxUnshear, G.cwiseAbs().rowwise().sum().maxCoeff() };
 }
 
 void DiskNewtonIntegrator::action()

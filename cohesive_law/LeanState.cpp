@@ -6,6 +6,7 @@
 #include <pkg/common/Sphere.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -340,12 +341,14 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 		newton.maxVelocitySq = (newton.prevCellSize - cell.getSize()).squaredNorm() / (dt * dt);
 	else
 		newton.maxVelocitySq = 0;
-	const Real skewGrowth = affine ? newton.skewGrowthSinceBoxes(cell, firstBoxIter == scene->iter) : 0;
+	const DiskNewtonIntegrator::BoxTest box = affine ? newton.boxTest(cell, dt, firstBoxIter == scene->iter)
+	                                                 : DiskNewtonIntegrator::BoxTest { true, Matrix3r::Identity(), Matrix3r::Identity(), 0 };
 	const bool pending    = loadsIter == scene->iter && !loadsInForces && loads.size() == disks.size(); // loads not in forces
 
 	constexpr unsigned disk                = State::DOF_Z | State::DOF_RX | State::DOF_RY;
 	const Vector3r&    gravity             = newton.gravity;
 	Real               maxDisplacementFlag = 0; // as NewtonIntegrator::saveMaximaDisplacement
+	Vector3r           highest = Vector3r::Constant(std::numeric_limits<Real>::infinity()), lowest = -highest; // the affine test's
 	for (size_t id = 0; id < disks.size(); id++) {
 		Disk& d = disks[id];
 		if (d.radius < 0) continue;
@@ -384,14 +387,22 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 			const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
 			q            = Quaternionr(k * w, k * x, k * y, k * z);
 		}
-		if (m.bounded) { // how far the body is from where the collider last saw it, in units of its sweep length
-			const Vector3r& ref  = m.refPos;
-			const Real      disp = math::max(math::abs(d.x - ref[0]), math::max(math::abs(d.y - ref[1]), math::abs(m.z - ref[2])));
-			// the box's half-width (radius and skew enlargement, without the sweep) bounds the radius from above
-			const Real margin   = skewGrowth > 0 ? m.sweep - skewGrowth * m.halfWidth : m.sweep;
-			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < margin) ? Real(0.5) : Real(2));
+		if (!m.bounded) continue;
+		// how far the body is from where the collider last saw it
+		const Vector3r& ref = m.refPos;
+		if (affine) { // carried along with the cell, in the boxes' frame
+			const Vector3r u = box.U * (Vector3r(d.x, d.y, m.z) - box.A * ref);
+			const Real     margin = (1 - box.g) * m.sweep - box.g * boxHalfWidthMax; // this body's (sweeps differ)
+			lowest                = lowest.cwiseMax((u.array() - margin).matrix());
+			highest               = highest.cwiseMin((u.array() + margin).matrix());
+		} else {
+			const Real disp     = math::max(math::abs(d.x - ref[0]), math::max(math::abs(d.y - ref[1]), math::abs(m.z - ref[2])));
+			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < m.sweep) ? Real(0.5) : Real(2));
 		}
 	}
+	// Only the displacements relative to one another count (a drift of them all moves no pair): the boxes hold while one
+	// shift c brings every body's u within its margin, |u - c| < margin on each axis, i.e. max(u - margin) < min(u + margin)
+	if (affine) maxDisplacementFlag = (box.known && (lowest.array() < highest.array()).all()) ? Real(0.5) : Real(2); // NaN: run it
 	newton.maxVelocitySq = math::max(newton.maxVelocitySq, maxDisplacementFlag);
 	if (periodic) {
 		newton.prevCellSize = cell.getSize();

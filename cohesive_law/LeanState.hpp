@@ -38,7 +38,7 @@ struct LeanState {
 		Quaternionr ori;
 		Real        mass, inertiaZ;
 		Vector3r    refPos;           // the box's reference position (the collider's), where it has a box
-		Real        sweep, halfWidth; // its sweep length, and its half-width without the sweep
+		Real        sweep; // its sweep length
 		unsigned    blockedDOFs;
 		bool        bounded, clump, dynamic;
 	};
@@ -78,6 +78,7 @@ struct LeanState {
 
 	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat
 	long   firstBoxIter  = -1; // Bound::lastUpdateIter of the first body with a box, when the bodies were read
+	Real   boxHalfWidthMax = 0; // the largest half-width of a box along any axis, without its sweep, when they were read
 
 	// bodies -> disks and motion; with disksOnly, DiskContactLoop's check that they are disks of CohesiveTensileMat
 	[[gnu::always_inline]] void readBodies(Scene* scene, bool disksOnly);
@@ -92,10 +93,13 @@ struct LeanState {
 	// a body's box -> its motion (first: the first body with a box, whose box says when the boxes were made)
 	void readBox(Motion& m, const Bound& bound, bool first)
 	{
-		m.refPos    = bound.refPos;
-		m.sweep     = bound.sweepLength;
-		m.halfWidth = 0.5 * (bound.max[0] - bound.min[0]) - bound.sweepLength;
-		if (first) firstBoxIter = bound.lastUpdateIter;
+		m.refPos        = bound.refPos;
+		m.sweep         = bound.sweepLength;
+		boxHalfWidthMax = math::max(boxHalfWidthMax, Real(0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength));
+		if (first) {
+			firstBoxIter    = bound.lastUpdateIter;
+			boxHalfWidthMax = 0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength;
+		}
 	}
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;

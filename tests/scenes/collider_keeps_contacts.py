@@ -1,0 +1,78 @@
+# Whether the boxes the collider made still hold every contact: at every step, between the collider and the contact
+# loop, every pair of disks that overlap (through any periodic image of the sheared cell) must have an interaction.
+# A dense cohesive cell sheared fast (I ~ 0.5) under pressure control, so that the cell's height changes, its tilt
+# grows through a flip, and the disks move fast relative to the mean flow: what DiskNewtonIntegrator's rule for when
+# the collider runs (a box holds while a body's displacement relative to the cell's affine motion stays within its
+# sweep, less the strain since the boxes were made) must survive. Prints RESULT with the pairs checked, the missed
+# ones, the collider's runs and the flips.
+import json
+import math
+import random
+import sys
+
+import numpy as np
+from yade import O
+from yade.minieigenHP import Matrix3, Vector3
+from yade.wrapper import CohesiveTensileMat, InsertionSortCollider, PlaneShearController, PyRunner
+
+from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
+from disks import disk
+
+p = json.loads(sys.argv[1])
+n, steps, shear_rate, own_arrays = p.get('n', 144), p.get('steps', 6000), p.get('shear_rate', 0.5), p.get('own_arrays', True)
+checking = p.get('check', True)  # False: only count the collider's runs
+KN = 1e4
+found = {'pairs': 0, 'missed': 0, 'steps': 0, 'tilts': []}
+
+
+def check():
+    """Every overlapping pair, through the image nearest in the cell's reduced coordinates and its neighbours."""
+    h = np.array([[O.cell.hSize[0, 0], O.cell.hSize[0, 1]], [O.cell.hSize[1, 0], O.cell.hSize[1, 1]]])
+    pos = np.array([[b.state.pos[0], b.state.pos[1]] for b in O.bodies])
+    r = np.array([b.shape.radius for b in O.bodies])
+    f = pos @ np.linalg.inv(h).T
+    df = f[None, :, :] - f[:, None, :]
+    df -= np.round(df)
+    near = np.zeros((n, n), bool)
+    for sx in (-1, 0, 1):
+        for sy in (-1, 0, 1):
+            d = (df + np.array([sx, sy])) @ h.T
+            near |= np.hypot(d[..., 0], d[..., 1]) < r[:, None] + r[None, :]
+    for i, j in zip(*np.nonzero(np.triu(near, 1))):
+        found['pairs'] += 1
+        if not O.interactions.has(int(i), int(j)):
+            found['missed'] += 1
+    found['steps'] += 1
+    found['tilts'].append(O.cell.hSize[0, 1])
+
+
+rng = random.Random(5)
+side = int(math.ceil(math.sqrt(n)))
+spacing = 0.98
+O.periodic = True
+O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
+O.cell.homoDeform = 1
+O.cell.flipFlippable = True
+mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=10.0))
+O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, 0.5 * spacing + (k // side) * spacing),
+                      0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+for b in O.bodies:
+    b.state.vel = Vector3(shear_rate * b.state.pos[1] + rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0)
+engines = cohesive_engines(extra=[PlaneShearController(pressure=1.0, gp=100.0, shearRate=shear_rate)])
+at = next(k for k, e in enumerate(engines) if isinstance(e, InsertionSortCollider)) + 1
+set_engines(engines[:at] + [PyRunner(iterPeriod=1, command='check()')] * checking + engines[at:], own_arrays=own_arrays)
+O.dt = collision_time(KN, 0.1, 0.32) / 50
+O.cell.velGrad = Matrix3(0, shear_rate, 0, 0, 0, 0, 0, 0, 0)
+scene_engines()[-1].prevVelGrad = O.cell.velGrad
+if p.get('warmup'):  # steps before counting (O.run(0) would run without end)
+    O.run(p['warmup'], True)
+for e in scene_engines():
+    e.execCount = 0
+found['tilts'].clear()
+O.timingEnabled = True
+O.run(steps, True)
+collider = next(e for e in scene_engines() if isinstance(e, InsertionSortCollider))
+tilts = found.pop('tilts')
+flips = sum(1 for a, b in zip(tilts, tilts[1:]) if abs(b - a) > 0.25 * O.cell.hSize[0, 0])
+print('RESULT ' + json.dumps({**found, 'collider_runs': collider.execCount, 'flips': flips,
+                              'height_range': [min(O.cell.hSize[1, 1], side * spacing), max(O.cell.hSize[1, 1], side * spacing)]}))
