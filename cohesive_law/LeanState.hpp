@@ -93,13 +93,11 @@ struct LeanState {
 	// a body's box -> its motion (first: the first body with a box, whose box says when the boxes were made)
 	void readBox(Motion& m, const Bound& bound, bool first)
 	{
-		m.refPos        = bound.refPos;
-		m.sweep         = bound.sweepLength;
-		boxHalfWidthMax = math::max(boxHalfWidthMax, Real(0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength));
-		if (first) {
-			firstBoxIter    = bound.lastUpdateIter;
-			boxHalfWidthMax = 0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength;
-		}
+		m.refPos           = bound.refPos;
+		m.sweep            = bound.sweepLength;
+		const Real halfWidth = 0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength;
+		boxHalfWidthMax      = first ? halfWidth : math::max(boxHalfWidthMax, halfWidth);
+		if (first) firstBoxIter = bound.lastUpdateIter;
 	}
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;

@@ -20,7 +20,6 @@ from disks import disk
 
 p = json.loads(sys.argv[1])
 n, steps, shear_rate, own_arrays = p.get('n', 144), p.get('steps', 6000), p.get('shear_rate', 0.5), p.get('own_arrays', True)
-checking = p.get('check', True)  # False: only count the collider's runs
 KN = 1e4
 found = {'pairs': 0, 'missed': 0, 'steps': 0, 'tilts': []}
 
@@ -60,15 +59,10 @@ for b in O.bodies:
     b.state.vel = Vector3(shear_rate * b.state.pos[1] + rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0)
 engines = cohesive_engines(extra=[PlaneShearController(pressure=1.0, gp=100.0, shearRate=shear_rate)])
 at = next(k for k, e in enumerate(engines) if isinstance(e, InsertionSortCollider)) + 1
-set_engines(engines[:at] + [PyRunner(iterPeriod=1, command='check()')] * checking + engines[at:], own_arrays=own_arrays)
+set_engines(engines[:at] + [PyRunner(iterPeriod=1, command='check()')] + engines[at:], own_arrays=own_arrays)
 O.dt = collision_time(KN, 0.1, 0.32) / 50
 O.cell.velGrad = Matrix3(0, shear_rate, 0, 0, 0, 0, 0, 0, 0)
 scene_engines()[-1].prevVelGrad = O.cell.velGrad
-if p.get('warmup'):  # steps before counting (O.run(0) would run without end)
-    O.run(p['warmup'], True)
-for e in scene_engines():
-    e.execCount = 0
-found['tilts'].clear()
 O.timingEnabled = True
 O.run(steps, True)
 collider = next(e for e in scene_engines() if isinstance(e, InsertionSortCollider))
