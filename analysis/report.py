@@ -148,17 +148,62 @@ def failed_section(roots):
     return lines + ['']
 
 
+def cpu_of(run_dir, fallback=0.0):
+    """A run's CPU seconds over every session (cost.json, written at each checkpoint), else the fallback."""
+    import json
+    cost = Path(run_dir) / 'cost.json'
+    return json.loads(cost.read_text())['cpu_s'] if cost.exists() else fallback
+
+
+def cost_section(runs, incline, roots, slowest=6):
+    """Core-hours per stiffness, failed runs and inclines included, and the dearest points split into the two
+    factors of their cost: steps per unit strain (1/(gamma_dot dt): small I, stiff contacts) and the strain it took to
+    reach the target (large fluctuations of mu* against its target error)."""
+    import json
+    rows = [point_row(r) for r in runs]
+    lines = ['## Cost', '', '| κ | points | core-hours | per point (median) | dearest |', '|---|---|---|---|---|']
+    for kap in sorted({r['kappa'] for r in rows}):
+        sel = [r for r in rows if r['kappa'] == kap]
+        cpu = np.array([r['cpu_s'] for r in sel]) / 3600
+        top = max(sel, key=lambda r: r['cpu_s'])
+        lines.append(f"| {kap:g} | {len(sel)} | {cpu.sum():.2f} | {np.median(cpu):.2f} | η = {top['eta']:g}, I = {top['I']:g} "
+                     f"({top['cpu_s'] / 3600:.2f}) |")
+    failed = [p.parent for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
+              if not (p.parent / 'summary.json').exists()]
+    failed_h = sum(cpu_of(d) for d in failed) / 3600
+    incline_h = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline) / 3600
+    shear_h = sum(r['cpu_s'] for r in rows) / 3600
+    lines += ['', f'Total: {shear_h + failed_h + incline_h:.2f} core-hours: {shear_h:.2f} plane shear ({len(rows)} points), '
+              f'{failed_h:.2f} failed plane-shear runs ({len(failed)}), {incline_h:.2f} incline ({len(incline)} runs).', '',
+              f'The {slowest} dearest points, their cost as steps per unit strain × strain to the target. The noise is the '
+              'relative error of μ* times √(strain averaged): how far one unit of strain pins μ* down.', '',
+              '| κ | η | I | core-hours | steps (M) | steps per strain (k) | strain to the target | noise per √strain | '
+              'target | banded |', '|---|---|---|---|---|---|---|---|---|---|']
+    by_dir = {r['dir']: r for r in runs}
+    for row in sorted(rows, key=lambda r: -r['cpu_s'])[:slowest]:
+        run = by_dir[row['dir']]
+        steps = run.get('steps', float('nan'))
+        per_strain = steps / row['strain_reached'] if row['strain_reached'] else float('nan')
+        noise = row['mu_err'] / abs(row['mu']) * np.sqrt(row['strain_averaged'])
+        lines.append(f"| {row['kappa']:g} | {row['eta']:g} | {row['I']:g} | {row['cpu_s'] / 3600:.2f} | {steps / 1e6:.2f} | "
+                     f"{per_strain / 1e3:.1f} | {row['strain_reached']:.0f} | {noise:.3f} | "
+                     f"{row['target_err'] / abs(row['mu']):.3f} | {'yes' if not row['homogeneous'] else 'no'} |")
+    return lines + ['']
+
+
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
-    incline_lines, incline_wall = incline_section(incline) if incline else ([], 0)
+    incline_lines, _ = incline_section(incline) if incline else ([], 0)
     fig_dir = Path(results) / 'figures'
+    incline_cpu = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline)
     lines = [f'# Campaign report: {results}', '',
              f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
-             f'{incline_wall / 3600:.2f} h (wall, one core each) for {len(incline)} incline runs.', '']
-    lines += (shear_lines + [''] + collapse_section(runs) + incline_lines + [''] + failed_section([shear_dir, *incline_dirs])
-              + ['## Figures', ''])
+             f'{incline_cpu / 3600:.2f} for {len(incline)} incline runs (details under Cost).', '']
+    roots = [shear_dir, *incline_dirs]
+    lines += (shear_lines + [''] + collapse_section(runs) + incline_lines + [''] + failed_section(roots)
+              + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():
             rel = os.path.relpath(fig_dir / f'{name}.png', Path(out).parent)

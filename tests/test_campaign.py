@@ -3,6 +3,7 @@ its resumability."""
 import csv
 import json
 import os
+import re
 import subprocess
 
 import pytest
@@ -48,6 +49,10 @@ def test_quick_campaign_writes_law_table_figures_and_report(quick):
         assert f'figures/{name}.png' in report
     doc = json.loads((results / 'law.json').read_text())
     assert doc['runs'] == 6 and 'steady_rule' in doc
+    # the cost section's total is every run's CPU over all its sessions (cost.json), shear and incline
+    cpu_h = sum(json.loads(p.read_text())['cpu_s'] for p in results.rglob('cost.json')) / 3600
+    total = float(re.search(r'Total: ([0-9.]+) core-hours', report).group(1))
+    assert abs(total - cpu_h) <= 0.006, (total, cpu_h)
 
 
 def test_quick_cohesionless_law_agrees_with_the_n1000_campaign_and_cohesion_raises_friction(quick):
