@@ -37,3 +37,14 @@ def disk(center, radius, material, fixed=False, color=None):
     if not fixed:  # a fixed body keeps all its degrees of freedom blocked
         b.state.blockedDOFs = PLANE_BLOCKED_DOFS
     return b
+
+
+def staggered_lattice(n, material, rng, spacing=0.98, y0=None, tilt=0.0):
+    """n disks of diameters 1 ± 20 % (uniform) on a square lattice of side ceil(sqrt(n)), every other row shifted by
+    a tenth of the spacing so that no contact is exactly vertical: a dense start for a periodic cell (the test
+    scenes'). The radii are drawn from rng (random.Random) in order; tilt shears the lattice by that much over its
+    height (for a cell with hSize[0, 1] = tilt). Ready for O.bodies.append."""
+    side = int(math.ceil(math.sqrt(n)))
+    y0 = 0.5 * spacing if y0 is None else y0
+    return [disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing + tilt * (k // side + 0.5) / side, y0 + (k // side) * spacing),
+                 0.5 * rng.uniform(0.8, 1.2), material) for k in range(n)]

@@ -16,7 +16,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, InsertionSortCollider, PlaneShearController, PyRunner
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import disk
+from disks import staggered_lattice
 
 p = json.loads(sys.argv[1])
 n, steps, shear_rate, own_arrays = p.get('n', 144), p.get('steps', 6000), p.get('shear_rate', 0.5), p.get('own_arrays', True)
@@ -53,8 +53,7 @@ O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
 O.cell.homoDeform = 1
 O.cell.flipFlippable = True
 mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=10.0))
-O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, 0.5 * spacing + (k // side) * spacing),
-                      0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+O.bodies.append(staggered_lattice(n, mat, rng, spacing))
 for b in O.bodies:
     b.state.vel = Vector3(shear_rate * b.state.pos[1] + rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0)
 engines = cohesive_engines(extra=[PlaneShearController(pressure=1.0, gp=100.0, shearRate=shear_rate)])

@@ -17,7 +17,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import disk
+from disks import disk, staggered_lattice
 
 p = json.loads(sys.argv[1])
 case, n, steps = p['case'], p.get('n', 225), p.get('steps', 1200)
@@ -47,8 +47,7 @@ def build(own_arrays):
     O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
     O.cell.homoDeform = 1
     mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=5.0))
-    O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, 0.5 * spacing + (k // side) * spacing),
-                          0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+    O.bodies.append(staggered_lattice(n, mat, rng, spacing))
     for b in O.bodies:
         b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
         b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))

@@ -18,7 +18,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController
 
 from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
-from disks import disk
+from disks import disk, staggered_lattice
 
 p = json.loads(sys.argv[1])
 n, steps, case = p.get('n', 225), p.get('steps', 2000), p['case']
@@ -47,8 +47,7 @@ def build(lean, own_arrays=True):
         # the incline's layer stress, sampled every 3 steps (from the lean arrays inside a LeanStep)
         extra = [LayerStressIntegrator(origin=0.5, thickness=1.0, layers=4 * side, every=3, label='layers')]
         y0 = 1.0
-    O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing, y0 + (k // side) * spacing),
-                          0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+    O.bodies.append(staggered_lattice(n, mat, rng, spacing, y0))
     for b in O.bodies:
         if b.dynamic:
             b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)

@@ -13,7 +13,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import disk
+from disks import staggered_lattice
 
 p = json.loads(sys.argv[1])
 n, steps, check, rate = p.get('n', 400), p.get('steps', 3000), p.get('check', 20), p.get('rate', 0.3)
@@ -27,8 +27,7 @@ O.cell.hSize = Matrix3(side * spacing, tilt, 0, 0, side * spacing, 0, 0, 0, 3)
 O.cell.homoDeform = 1
 O.cell.flipFlippable = True
 mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=0.0))
-O.bodies.append([disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing + tilt * (k // side + 0.5) / side, (k // side + 0.5) * spacing),
-                      0.5 * rng.uniform(0.8, 1.2), mat) for k in range(n)])
+O.bodies.append(staggered_lattice(n, mat, rng, spacing, tilt=tilt))
 for b in O.bodies:
     b.state.vel = Vector3(rate * b.state.pos[1] + rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
 ctrl = PlaneShearController(pressure=1.0, gp=100.0, shearRate=rate, label='ctrl')
