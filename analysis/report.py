@@ -76,6 +76,30 @@ def stopping_angle(summary):
     return float(d['theta'][i]) if i is not None else summary.get('stopping_angle')
 
 
+def ramp_rate_lines(summaries):
+    """Per Bond number, the ramps' stopping angles at each rate, the largest unsteadiness of their windows, and
+    the change of the stopping angle between the fastest and the slowest rate (the ramps' rate dependence)."""
+    ramps = {}
+    for s in summaries:
+        if s['params']['protocol'] == 'ramp':
+            ramps.setdefault(s['params']['Bo'], []).append(s)
+    if not ramps:
+        return []
+    lines = ['', 'Ramps against their rate (stopping angle; the largest |unsteadiness| of the windows):', '',
+             '| Bo_g | rate (°/time) | stopping angle | largest \\|unsteadiness\\| | change to the slower rate |',
+             '|---|---|---|---|---|']
+    for bo, runs in sorted(ramps.items()):
+        runs = sorted(runs, key=lambda s: -abs(s['params']['ramp_rate']))
+        angles = [stopping_angle(s) for s in runs]
+        for k, (s, angle) in enumerate(zip(runs, angles)):
+            worst = max((abs(w.get('bulk_unsteadiness', float('nan'))) for w in s.get('ramp_windows', [])), default=float('nan'))
+            change = (f'{angles[k + 1] - angle:+.2f}°' if k + 1 < len(runs) and angle is not None and angles[k + 1] is not None
+                      else '–')
+            lines.append(f"| {bo:g} | {s['params']['ramp_rate']:g} | {f'{angle:.2f}°' if angle is not None else '–'} | "
+                         f"{worst:.3f} | {change} |")
+    return lines
+
+
 def incline_section(incline):
     wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
     lines = ['## Incline', '', '| protocol | Bo_g | θ | κ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
@@ -100,6 +124,7 @@ def incline_section(incline):
                 lines.append(f"| {s['params']['Bo']:g} | {s['params']['kappa']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
                              f"({w['tan_theta']:.4f}) | {w.get('bulk_unsteadiness', float('nan')):+.3f} | {w['bulk_I_mean']:.3f} | "
                              f"{w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
+    lines += ramp_rate_lines([s for s, _ in incline])
     if incline:
         p = incline[0][0]['params']
         lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base, dt = t_c × {p['dt_fraction']:g}. "

@@ -49,6 +49,10 @@ def test_quick_campaign_writes_law_table_figures_and_report(quick):
         assert f'figures/{name}.png' in report
     doc = json.loads((results / 'law.json').read_text())
     assert doc['runs'] == 6 and 'steady_rule' in doc
+    # the ramp at two rates: its stopping angles side by side, the change between them
+    rows = re.findall(r'^\| 0 \| (0\.[12]) \| ([0-9.]+)° \| [0-9.]+ \| ([+-][0-9.]+°|–) \|$', report, re.M)
+    assert [r[0] for r in rows] == ['0.2', '0.1'], rows
+    assert abs(float(rows[0][2][:-1]) - (float(rows[1][1]) - float(rows[0][1]))) <= 0.011, rows
     # the cost section's total is every run's CPU over all its sessions (cost.json), shear and incline
     cpu_h = sum(json.loads(p.read_text())['cpu_s'] for p in results.rglob('cost.json')) / 3600
     total = float(re.search(r'Total: ([0-9.]+) core-hours', report).group(1))
