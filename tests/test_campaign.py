@@ -72,7 +72,7 @@ def test_quick_cohesionless_law_agrees_with_the_n1000_campaign_and_cohesion_rais
 def test_rerun_keeps_finished_runs_and_redoes_only_an_unfinished_one(quick):
     results, _ = quick
     before = summaries(results)
-    assert len(before) == 9  # 6 shear points, 2 steady incline runs, 1 ramp
+    assert len(before) == 10  # 6 shear points, 2 steady incline runs, 2 ramps (two rates)
     out = make_quick(results)
     assert 'bin/yade' not in out and summaries(results) == before  # nothing recomputed
     # a run interrupted after its last checkpoint: no summary. Only it is run again, and the law is remade.
