@@ -1,4 +1,4 @@
-"""Copy finished runs into a results directory to commit: summaries and parameters as they are, time
+"""Copy finished (and failed) runs into a results directory to commit: summaries and parameters as they are, time
 series gzipped and, for plane shear, coarsened; never states.
 
     python3 -m analysis.collect RUNS_DIR RESULTS_DIR [--every 10]
@@ -57,14 +57,19 @@ def write_csv_gz(path, columns):
 
 
 def collect_run(run, target, every):
-    """One finished run directory into target; returns True when something was written."""
+    """One finished run directory into target; returns True when something was written. A finished run's marker,
+    written last, is summary.json; a failed run's (one that blew up: the evidence the report lists) failed.json."""
     target.mkdir(parents=True, exist_ok=True)
-    summary = run / 'summary.json'
-    if (target / 'summary.json').exists() and (target / 'summary.json').read_bytes() == summary.read_bytes():
+    finished = (run / 'summary.json').exists()
+    marker = run / ('summary.json' if finished else 'failed.json')
+    if (target / marker.name).exists() and (target / marker.name).read_bytes() == marker.read_bytes():
         return False
-    shear = 'protocol' not in json.loads(summary.read_text()).get('params', {})
+    if finished and (target / 'failed.json').exists():
+        (target / 'failed.json').unlink()  # an earlier failure of a run that was continued and finished
+    params = run / 'params.json'
+    shear = 'protocol' not in (json.loads(params.read_text()) if params.exists() else json.loads(marker.read_text()).get('params', {}))
     for f in sorted(run.iterdir()):
-        if f.name == 'summary.json' or not f.is_file() or any(k in f.name for k in SKIP):
+        if f.name == marker.name or not f.is_file() or any(k in f.name for k in SKIP):
             continue
         if f.suffix == '.csv':
             data = read_csv(f)
@@ -77,16 +82,19 @@ def collect_run(run, target, every):
     if log.exists():
         lines = log.read_text(errors='replace').splitlines()
         atomic_write_text(target.with_name(target.name + '.log'), '\n'.join(lines[-200:]) + '\n')
-    shutil.copyfile(summary, target / 'summary.json.tmp')
-    os.replace(target / 'summary.json.tmp', target / 'summary.json')
+    shutil.copyfile(marker, target / (marker.name + '.tmp'))
+    os.replace(target / (marker.name + '.tmp'), target / marker.name)
     return True
 
 
 def collect(runs_dir, results_dir, every=10):
+    """Every finished and every failed run under runs_dir into results_dir (the same relative paths)."""
     runs_dir, results_dir = Path(runs_dir), Path(results_dir)
     done = []
-    for summary in sorted(runs_dir.rglob('summary.json')):
-        run = summary.parent
+    markers = set(runs_dir.rglob('summary.json')) | {f for f in runs_dir.rglob('failed.json')
+                                                     if not (f.parent / 'summary.json').exists()}
+    for marker in sorted(markers):
+        run = marker.parent
         if collect_run(run, results_dir / run.relative_to(runs_dir), every):
             done.append(run)
     return done

@@ -53,6 +53,22 @@ def test_collect_copies_summaries_and_gzipped_coarse_series_but_never_states(tmp
     assert collect(runs, results, every=10) == []  # unchanged: nothing to do
 
 
+def test_collect_publishes_a_failed_run_with_its_cause_and_replaces_it_once_it_finishes(tmp_path):
+    runs, results = tmp_path / 'runs', tmp_path / 'results'
+    run = runs / 'k1e3' / 'I0.1_eta10'
+    synthetic_run(run)
+    (run / 'summary.json').unlink()
+    (run / 'failed.json').write_text(json.dumps({'cause': 'overlap 0.101 d exceeds 0.1 d', 'iter': 19054}))
+    target = results / 'k1e3' / 'I0.1_eta10'
+    assert collect(runs, results, every=10) == [run]
+    assert json.loads((target / 'failed.json').read_text())['iter'] == 19054 and not (target / 'summary.json').exists()
+    assert len(read_csv(target / 'timeseries.csv.gz')['time']) == 200 and not list(target.glob('state*'))
+    assert collect(runs, results, every=10) == []
+    (run / 'summary.json').write_text(json.dumps({'params': {'I': 0.1}}))  # continued with a fix, finished
+    assert collect(runs, results, every=10) == [run]
+    assert (target / 'summary.json').exists() and not (target / 'failed.json').exists()
+
+
 def test_figures_read_the_incline_profiles_of_a_collected_run(tmp_path):
     # a collected run holds profiles.csv.gz, not profiles.csv: the incline figures (Fig. 2c-f, Fig. 3) must read it
     # (measured before the fix: the collected steady run at Bo = 0 gave an empty Fig. 3)
