@@ -144,8 +144,9 @@ def surface_of(prof):
 
 
 def incline_layers(incline):
-    """Bulk layers of every flowing incline profile: arrays I, eta, mu* (= tau/P, tan theta when steady), kappa."""
-    I, eta, mu, kappa = [], [], [], []
+    """Bulk layers of every flowing incline profile: arrays I, eta, mu* (= tau/P, tan theta when steady), the run's
+    kappa (kn / P at the base) and the layer's own kn / P(y), which grows towards the surface as eta does."""
+    I, eta, mu, kappa, local = [], [], [], [], []
     for s, profs in incline:
         for prof in profs.values():
             mask = bulk_mask(prof['y'], surface_of(prof)) & (prof['I'] > 1e-3)
@@ -153,16 +154,36 @@ def incline_layers(incline):
             eta.extend(prof['eta'][mask])
             mu.extend(prof['mu_star'][mask])
             kappa.extend([s['params']['kappa']] * int(np.count_nonzero(mask)))
-    return np.array(I), np.array(eta), np.array(mu), np.array(kappa)
+            local.extend(s['kn'] / prof['P'][mask] if 'kn' in s and 'P' in prof else [np.nan] * int(np.count_nonzero(mask)))
+    return np.array(I), np.array(eta), np.array(mu), np.array(kappa), np.array(local)
 
 
-def fig2cf(table, incline, out_dir, kappa=1e4):
+def law_at(table, kappa, I, eta):
+    """mu* of the plane-shear law at stiffness kappa for each (I, eta): mu_s* and b interpolated linearly in eta
+    between the fitted cohesions (NaN outside them)."""
+    keys = sorted(k for k in table if k[0] == kappa)
+    if len(keys) < 2:
+        return np.full(np.shape(eta), np.nan)
+    e = np.array([k[1] for k in keys], dtype=float)
+    mu_s = np.interp(eta, e, [table[k]['mu_s'] for k in keys], left=np.nan, right=np.nan)
+    b = np.interp(eta, e, [table[k]['b'] for k in keys], left=np.nan, right=np.nan)
+    return mu_s + b * np.asarray(I)
+
+
+def equivalent_eta(eta, local_kappa, kappa, alpha):
+    """The cohesion at stiffness kappa with the same eta / kappa^alpha (the collapse of analysis.collapse) as eta at
+    the layer's own stiffness."""
+    return np.asarray(eta) * (kappa / np.asarray(local_kappa)) ** alpha
+
+
+def fig2cf(table, incline, out_dir, kappa=1e4, alpha=None):
     """The plane-shear law at `kappa` against the bulk layers of the incline runs at the same kappa (and, as
-    light crosses, at any other)."""
+    light crosses, at any other). With alpha, the same layers also at the cohesion that has their eta / kappa^alpha
+    at the law's kappa (open circles): a layer at depth y has the stiffness kn / P(y), not the base's."""
     fig, axes = plt.subplots(1, len(FIG2CF_I), figsize=(3.2 * len(FIG2CF_I), 3.4), sharey=True)
     keys = [k for k in table if k[0] == kappa]
     eta = np.array([e for _, e in keys], dtype=float)
-    layer_I, layer_eta, layer_mu, layer_kappa = incline_layers(incline)
+    layer_I, layer_eta, layer_mu, layer_kappa, layer_local = incline_layers(incline)
     for ax, I in zip(axes, FIG2CF_I):
         law = np.array([table[k]['mu_s'] + table[k]['b'] * I for k in keys])
         # errors of mu_s and b combined as if independent (they are anti-correlated: an overestimate)
@@ -175,10 +196,15 @@ def fig2cf(table, incline, out_dir, kappa=1e4):
                 same = kap == kappa
                 ax.plot(layer_eta[near], layer_mu[near], '.' if same else 'x', alpha=0.6 if same else 0.25,
                         label=f'incline layers, κ = {kap:g}')
+                if same and alpha is not None:
+                    ax.plot(equivalent_eta(layer_eta[near], layer_local[near], kappa, alpha), layer_mu[near], 'o',
+                            mfc='none', alpha=0.6, label=f'the same at η (κ/kn·P(y))^{alpha:.2f}')
         ax.set_title(f'I = {I:g} (incline: ±{I_BAND:.0%})', fontsize=9)
         ax.set_xlabel('cohesion number η')
     axes[0].set_ylabel('effective friction μ*')
     axes[0].legend(fontsize=7)
+    if len(axes) > 1 and axes[-1].get_legend_handles_labels()[0]:
+        axes[-1].legend(fontsize=7, loc='upper left')
     return save(fig, out_dir, 'fig2cf_mu_of_eta')
 
 
@@ -225,8 +251,16 @@ def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
     if incline:
         made.append(fig3(incline, out_dir))
         if table:
-            made.append(fig2cf(table, incline, out_dir))
+            made.append(fig2cf(table, incline, out_dir, alpha=collapse_alpha(runs)))
     return made
+
+
+def collapse_alpha(runs):
+    """The exponent of eta / kappa^alpha that collapses the plane-shear points best (the mean over the I where
+    analysis.collapse finds one), or None with one stiffness only."""
+    from analysis.collapse import analyse
+    alphas = [r['alpha'] for r in analyse(runs).values() if np.isfinite(r['alpha'])]
+    return float(np.mean(alphas)) if alphas else None
 
 
 def main(argv=None):

@@ -216,11 +216,35 @@ def cost_section(runs, incline, roots, slowest=6):
     return lines + ['']
 
 
+def incline_against_law_lines(runs, incline, I_max, kappa=1e4):
+    """How far the incline's bulk layers lie from the plane-shear law at their own (I, eta): with eta as it is, and
+    with the cohesion that has the layer's eta / kappa^alpha at the law's kappa (a layer's stiffness is kn / P(y))."""
+    from analysis.figures import collapse_alpha, equivalent_eta, incline_layers, law_at
+    table = law_table(runs, I_max)
+    I, eta, mu, kap, local = incline_layers([t for t in incline if t[0]['params']['kappa'] == kappa])
+    if not len(I):
+        return []
+    alpha = collapse_alpha(runs)
+    rows = [('η as it is', eta)] + ([(f'η (κ / (kn/P(y)))^{alpha:.2f}', equivalent_eta(eta, local, kappa, alpha))] if alpha else [])
+    lines = ['', f'Bulk layers against the plane-shear law at κ = {kappa:g} at their own I and η (law: μs*, b '
+             'interpolated in η between fitted cohesions; layers outside them left out):', '',
+             '| cohesion used | layers | mean (μ*_layer − μ*_law) / μ*_law | rms |', '|---|---|---|---|']
+    for name, e in rows:
+        law = law_at(table, kappa, I, e)
+        ok = np.isfinite(law)
+        dev = (mu[ok] - law[ok]) / law[ok]
+        lines.append(f'| {name} | {int(ok.sum())} | {dev.mean():+.3f} | {np.sqrt(np.mean(dev ** 2)):.3f} |' if ok.any()
+                     else f'| {name} | 0 | – | – |')
+    return lines
+
+
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
     incline_lines, _ = incline_section(incline) if incline else ([], 0)
+    if incline and runs:
+        incline_lines += incline_against_law_lines(runs, incline, I_max)
     fig_dir = Path(results) / 'figures'
     incline_cpu = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline)
     lines = [f'# Campaign report: {results}', '',

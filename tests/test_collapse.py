@@ -1,5 +1,6 @@
 """The collapse test (analysis.collapse) on synthetic points whose mu* depends on one known combination."""
 import numpy as np
+import pytest
 
 from analysis.collapse import analyse, verdict
 
@@ -21,3 +22,13 @@ def test_the_collapse_finds_the_exponent_and_falsifies_the_wrong_candidate():
     assert verdict('energy', res) == 'collapses' and verdict('range', res) == 'fails' and verdict('eta', res) == 'untested'
     res = analyse(synthetic(1.0, rng))[0.1]      # a function of eta / kappa: the range of the attraction
     assert abs(res['alpha'] - 1.0) < 0.15 and verdict('range', res) == 'collapses' and verdict('energy', res) == 'fails'
+
+
+def test_an_incline_layer_stiffer_than_the_law_maps_to_a_smaller_cohesion_and_the_law_interpolates_in_eta():
+    from analysis.figures import equivalent_eta, law_at
+    # eta / kappa^alpha kept: a layer at 10 x the law's stiffness has the law's cohesion eta 10^-alpha
+    assert equivalent_eta([30.0], [1e5], 1e4, 0.39)[0] == pytest.approx(30 * 10 ** -0.39, rel=1e-12)
+    assert equivalent_eta([30.0], [1e4], 1e4, 0.39)[0] == 30.0
+    table = {(1e4, 0.0): {'mu_s': 0.26, 'b': 1.7}, (1e4, 10.0): {'mu_s': 0.53, 'b': 1.6}, (1e5, 10.0): {'mu_s': 9, 'b': 9}}
+    mu = law_at(table, 1e4, np.array([0.1, 0.1, 0.1]), np.array([5.0, 10.0, 11.0]))
+    assert mu[0] == pytest.approx(0.395 + 0.165, rel=1e-12) and mu[1] == pytest.approx(0.69) and np.isnan(mu[2])
