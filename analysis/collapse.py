@@ -112,7 +112,8 @@ def verdict(name, res):
 
 
 def figure(runs, out_dir, I_values=(0.025, 0.1)):
-    """mu* and nu against eta, the range and the energy at each I, coloured by kappa."""
+    """mu* and nu against eta, the range, the energy and eta / kappa^alpha with the alpha that collapses best at
+    that I, coloured by kappa."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -120,14 +121,20 @@ def figure(runs, out_dir, I_values=(0.025, 0.1)):
     rows = [I for I in I_values if points_at(runs, I)]
     if not rows:
         return None
-    fig, axes = plt.subplots(2 * len(rows), 3, figsize=(12, 3.3 * 2 * len(rows)), squeeze=False)
+    fig, axes = plt.subplots(2 * len(rows), len(CANDIDATES) + 1, figsize=(16, 3.3 * 2 * len(rows)), squeeze=False)
+    fitted = analyse(runs, rows)
     kappas = sorted({kappa(r) for r in runs})
     cmap = plt.get_cmap('plasma')
     col = {k: cmap(i / max(1, len(kappas) - 1) * 0.85) for i, k in enumerate(kappas)}
     for row, I in enumerate(rows):
         for q, quantity, label in ((0, 'mu_star', 'μ*'), (1, 'nu', 'ν')):
             pts = points_at(runs, I, quantity)
-            for c, (name, (_, f, xlabel)) in enumerate(CANDIDATES.items()):
+            columns = list(CANDIDATES.values())
+            alpha = fitted.get(I, {}).get('alpha')
+            if alpha is not None and np.isfinite(alpha):
+                columns.append((alpha, lambda eta, k, a=alpha: eta / k ** a,
+                                f'η / κ^{alpha:.2f} (best, roughness {fitted[I]["alpha_roughness"]:.1f})'))
+            for c, (_, f, xlabel) in enumerate(columns):
                 ax = axes[2 * row + q][c]
                 for k in kappas:
                     sel = [p for p in pts if p[1] == k]
