@@ -4,6 +4,7 @@ the incline results, the figures and the compute time.
     python3 -m analysis.report --results RESULTS --shear SHEAR_DIR [--incline INCLINE_DIR] --out report.md
 """
 import argparse
+import json
 import os
 from pathlib import Path
 
@@ -101,7 +102,6 @@ def ramp_rate_lines(summaries):
 
 
 def incline_section(incline):
-    wall = sum(s.get('wall_time_s', 0) for s, _ in incline)
     lines = ['## Incline', '', '| protocol | Bo_g | θ | κ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
              'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
@@ -130,7 +130,7 @@ def incline_section(incline):
         lines += ['', f"H = {p['H']:g} d, L = {p['L']:g} d, κ = kn/P_base, dt = t_c × {p['dt_fraction']:g}. "
                   'Plug: below the dilute surface skin, the top of the layer sheared at less than 10 % of the largest shear rate. '
                   'Unsteadiness: share of the driving weight that went into accelerating the flow (0 = steady).']
-    return lines, wall
+    return lines
 
 
 def collapse_section(runs):
@@ -164,7 +164,6 @@ def failed_section(roots):
                     if not (p.parent / 'summary.json').exists())
     if not failed:
         return []
-    import json
     lines = ['## Failed runs', '', '| run | cause | setting to change |', '|---|---|---|']
     for p in failed:
         f = json.loads(p.read_text())
@@ -175,7 +174,6 @@ def failed_section(roots):
 
 def cpu_of(run_dir, fallback=0.0):
     """A run's CPU seconds over every session (cost.json, written at each checkpoint), else the fallback."""
-    import json
     cost = Path(run_dir) / 'cost.json'
     return json.loads(cost.read_text())['cpu_s'] if cost.exists() else fallback
 
@@ -184,7 +182,6 @@ def cost_section(runs, incline, roots, slowest=6):
     """Core-hours per stiffness, failed runs and inclines included, and the dearest points split into the two
     factors of their cost: steps per unit strain (1/(gamma_dot dt): small I, stiff contacts) and the strain it took to
     reach the target (large fluctuations of mu* against its target error)."""
-    import json
     rows = [point_row(r) for r in runs]
     lines = ['## Cost', '', '| κ | points | core-hours | per point (median) | dearest |', '|---|---|---|---|---|']
     for kap in sorted({r['kappa'] for r in rows}):
@@ -199,7 +196,7 @@ def cost_section(runs, incline, roots, slowest=6):
     incline_h = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline) / 3600
     shear_h = sum(r['cpu_s'] for r in rows) / 3600
     lines += ['', f'Total: {shear_h + failed_h + incline_h:.2f} core-hours: {shear_h:.2f} plane shear ({len(rows)} points), '
-              f'{failed_h:.2f} failed plane-shear runs ({len(failed)}), {incline_h:.2f} incline ({len(incline)} runs).', '',
+              f'{failed_h:.2f} failed runs ({len(failed)}), {incline_h:.2f} incline ({len(incline)} runs).', '',
               f'The {slowest} dearest points, their cost as steps per unit strain × strain to the target. The noise is the '
               'relative error of μ* times √(strain averaged): how far one unit of strain pins μ* down.', '',
               '| κ | η | I | core-hours | steps (M) | steps per strain (k) | strain to the target | noise per √strain | '
@@ -242,7 +239,7 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
-    incline_lines, _ = incline_section(incline) if incline else ([], 0)
+    incline_lines = incline_section(incline) if incline else []
     if incline and runs:
         incline_lines += incline_against_law_lines(runs, incline, I_max)
     fig_dir = Path(results) / 'figures'

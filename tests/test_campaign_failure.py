@@ -25,4 +25,4 @@ def test_a_blow_up_leaves_failed_json_and_the_campaign_goes_on_and_lists_it(tmp_
                     '--out', str(report)], cwd=REPO, check=True, capture_output=True, timeout=300)
     text = report.read_text()
     assert '## Failed runs' in text and 'I1_eta0' in text and 'raise kappa or lower dt_fraction' in text
-    assert 'failed plane-shear runs (1)' in text  # its CPU counts in the campaign's cost
+    assert 'failed runs (1)' in text  # its CPU counts in the campaign's cost
