@@ -255,12 +255,14 @@ def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
     return made
 
 
-def collapse_alpha(runs):
-    """The exponent of eta / kappa^alpha that collapses the plane-shear points best (the mean over the I where
-    analysis.collapse finds one), or None with one stiffness only."""
+def collapse_alpha(runs, min_points=5):
+    """The exponent of eta / kappa^alpha that collapses the plane-shear points best: the mean over the I where
+    analysis.collapse has at least min_points points, weighted by points - 2 (a curve through 3 points fits any
+    alpha), or None where no I has them."""
     from analysis.collapse import analyse
-    alphas = [r['alpha'] for r in analyse(runs).values() if np.isfinite(r['alpha'])]
-    return float(np.mean(alphas)) if alphas else None
+    fits = [(r['alpha'], len(r['points']) - 2) for r in analyse(runs).values()
+            if np.isfinite(r['alpha']) and len(r['points']) >= min_points]
+    return float(np.average([a for a, _ in fits], weights=[w for _, w in fits])) if fits else None
 
 
 def main(argv=None):

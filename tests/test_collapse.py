@@ -32,3 +32,15 @@ def test_an_incline_layer_stiffer_than_the_law_maps_to_a_smaller_cohesion_and_th
     table = {(1e4, 0.0): {'mu_s': 0.26, 'b': 1.7}, (1e4, 10.0): {'mu_s': 0.53, 'b': 1.6}, (1e5, 10.0): {'mu_s': 9, 'b': 9}}
     mu = law_at(table, 1e4, np.array([0.1, 0.1, 0.1]), np.array([5.0, 10.0, 11.0]))
     assert mu[0] == pytest.approx(0.395 + 0.165, rel=1e-12) and mu[1] == pytest.approx(0.69) and np.isnan(mu[2])
+
+
+def test_the_exponent_for_the_incline_comes_from_the_i_with_enough_points_only():
+    from analysis.figures import collapse_alpha
+    rng = np.random.default_rng(5)
+    at_01 = synthetic(0.5, rng)
+    other = synthetic(1.0, rng)
+    # 3 points at two stiffnesses (10/1e4, 10/1e5, 30/1e4): a curve through them fits any alpha
+    at_02 = [dict(r, params=dict(r['params'], I=0.2)) for r in (other[0], other[3], other[1])]
+    assert 0.2 in analyse(at_02)
+    assert abs(collapse_alpha(at_01 + at_02) - 0.5) < 0.15
+    assert collapse_alpha(at_02) is None and collapse_alpha(at_02, min_points=3) is not None
