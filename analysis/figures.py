@@ -9,6 +9,7 @@ fig3_incline        velocity v(y) and inertial number I(y) profiles for each Bo_
 nu_z_of_I           solid fraction and coordination number against I, per eta
 """
 import argparse
+import itertools
 import json
 from pathlib import Path
 
@@ -81,7 +82,7 @@ def fig2a(runs, out_dir, I_max=np.inf):
 def fig2b(table, out_dir):
     """mu_s*(eta) and b(eta), one series per kappa."""
     fig, (ax_mu, ax_b) = plt.subplots(1, 2, figsize=(9, 3.8))
-    for marker, kap in zip('sodv^', kappa_panels(table)):
+    for marker, kap in zip(itertools.cycle('sodv^p'), kappa_panels(table)):
         keys = [k for k in table if k[0] == kap]
         eta = np.array([e for _, e in keys])
         ax_mu.errorbar(eta, [table[k]['mu_s'] for k in keys], yerr=[table[k]['mu_s_err'] for k in keys], fmt=marker + '-',
@@ -99,7 +100,7 @@ def nu_z(runs, out_dir):
     fig, (ax_nu, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
     nu, z = points(runs, 'nu'), points(runs, 'z')
     col = colours(sorted({eta for _, eta in nu}))
-    styles = dict(zip(kappa_panels(nu), ['o-', 's--', 'd:', 'v-.', '^-']))
+    styles = dict(zip(kappa_panels(nu), itertools.cycle(['o-', 's--', 'd:', 'v-.', '^-', 'p--'])))  # any number of κ
     for k in nu:
         kap, eta = k
         label = f'η = {eta:g}, κ = {kap:g}'
