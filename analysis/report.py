@@ -218,12 +218,14 @@ def incline_against_law_lines(runs, incline, I_max, kappa=1e4):
     with the cohesion that has the layer's eta / kappa^alpha at the law's kappa (a layer's stiffness is kn / P(y))."""
     from analysis.figures import collapse_alpha, equivalent_eta, incline_layers, law_at
     table = law_table(runs, I_max)
-    I, eta, mu, kap, local = incline_layers([t for t in incline if t[0]['params']['kappa'] == kappa])
+    # steady runs only: a ramp's windows are not steady flows (their unsteadiness reaches 0.1 and more)
+    steady = [t for t in incline if t[0]['params']['kappa'] == kappa and t[0]['params']['protocol'] == 'steady']
+    I, eta, mu, kap, local = incline_layers(steady)
     if not len(I):
         return []
     alpha = collapse_alpha(runs)
     rows = [('η as it is', eta)] + ([(f'η (κ / (kn/P(y)))^{alpha:.2f}', equivalent_eta(eta, local, kappa, alpha))] if alpha else [])
-    lines = ['', f'Bulk layers against the plane-shear law at κ = {kappa:g} at their own I and η (law: μs*, b '
+    lines = ['', f'Bulk layers of the steady runs against the plane-shear law at κ = {kappa:g} at their own I and η (law: μs*, b '
              'interpolated in η between fitted cohesions; layers outside them left out):', '',
              '| cohesion used | layers | mean (μ*_layer − μ*_law) / μ*_law | rms |', '|---|---|---|---|']
     for name, e in rows:
