@@ -7,7 +7,7 @@ With CohesiveTensileMat's default density 4/pi, a disk of diameter 1 has mass 1.
 import math
 
 from yade import O, utils
-from yade.minieigenHP import Vector3
+from yade.minieigenHP import Matrix3, Vector3
 
 PLANE_BLOCKED_DOFS = 'zXY'
 
@@ -48,3 +48,13 @@ def staggered_lattice(n, material, rng, spacing=0.98, y0=None, tilt=0.0):
     y0 = 0.5 * spacing if y0 is None else y0
     return [disk(((k % side + 0.5 + 0.1 * (k // side % 2)) * spacing + tilt * (k // side + 0.5) / side, y0 + (k // side) * spacing),
                  0.5 * rng.uniform(0.8, 1.2), material) for k in range(n)]
+
+
+def square_periodic_cell(n, spacing=0.98, tilt=0.0):
+    """O's cell made periodic and square around the staggered lattice of n disks (side ceil(sqrt(n)) spacings, 3 deep
+    in z), sheared by tilt (hSize[0, 1]) and deforming homogeneously (homoDeform = 1); returns the lattice's side."""
+    side = int(math.ceil(math.sqrt(n)))
+    O.periodic = True
+    O.cell.hSize = Matrix3(side * spacing, tilt, 0, 0, side * spacing, 0, 0, 0, 3)
+    O.cell.homoDeform = 1
+    return side

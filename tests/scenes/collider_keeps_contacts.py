@@ -16,7 +16,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, InsertionSortCollider, PlaneShearController, PyRunner
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import staggered_lattice
+from disks import square_periodic_cell, staggered_lattice
 
 p = json.loads(sys.argv[1])
 n, steps, shear_rate, own_arrays = p.get('n', 144), p.get('steps', 6000), p.get('shear_rate', 0.5), p.get('own_arrays', True)
@@ -46,11 +46,8 @@ def check():
 
 
 rng = random.Random(5)
-side = int(math.ceil(math.sqrt(n)))
 spacing = 0.98
-O.periodic = True
-O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
-O.cell.homoDeform = 1
+side = square_periodic_cell(n, spacing)
 O.cell.flipFlippable = True
 mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=10.0))
 O.bodies.append(staggered_lattice(n, mat, rng, spacing))

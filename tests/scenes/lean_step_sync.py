@@ -17,7 +17,7 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController, PyRunner
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import disk, staggered_lattice
+from disks import disk, square_periodic_cell, staggered_lattice
 
 p = json.loads(sys.argv[1])
 case, n, steps = p['case'], p.get('n', 225), p.get('steps', 1200)
@@ -41,11 +41,8 @@ def build(own_arrays):
     O.reset()
     seen.clear()
     rng = random.Random(3)
-    side = int(math.ceil(math.sqrt(n)))
     spacing = 0.98
-    O.periodic = True
-    O.cell.hSize = Matrix3(side * spacing, 0, 0, 0, side * spacing, 0, 0, 0, 3)
-    O.cell.homoDeform = 1
+    side = square_periodic_cell(n, spacing)
     mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=5.0))
     O.bodies.append(staggered_lattice(n, mat, rng, spacing))
     for b in O.bodies:

@@ -13,18 +13,15 @@ from yade.minieigenHP import Matrix3, Vector3
 from yade.wrapper import CohesiveTensileMat, PlaneShearController
 
 from contact_engines import cohesive_engines, collision_time, scene_engines, set_engines
-from disks import staggered_lattice
+from disks import square_periodic_cell, staggered_lattice
 
 p = json.loads(sys.argv[1])
 n, steps, check, rate = p.get('n', 400), p.get('steps', 3000), p.get('check', 20), p.get('rate', 0.3)
 KN = 1e4
 rng = random.Random(5)
-side = int(math.ceil(math.sqrt(n)))
 spacing = 0.98
-O.periodic = True
-tilt = p.get('tilt', 0.4) * side * spacing  # xy: rate * tilt >= 1 from the start, below the flip at L/2
-O.cell.hSize = Matrix3(side * spacing, tilt, 0, 0, side * spacing, 0, 0, 0, 3)
-O.cell.homoDeform = 1
+tilt = p.get('tilt', 0.4) * math.ceil(math.sqrt(n)) * spacing  # xy: rate * tilt >= 1 from the start, below the flip at L/2
+square_periodic_cell(n, spacing, tilt)
 O.cell.flipFlippable = True
 mat = O.materials.append(CohesiveTensileMat(kn=KN, restitution=0.1, frictionCoeff=0.4, pullOff=0.0))
 O.bodies.append(staggered_lattice(n, mat, rng, spacing, tilt=tilt))
