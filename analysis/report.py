@@ -158,10 +158,15 @@ def collapse_section(runs):
     return lines + ['']
 
 
+def failed_markers(roots):
+    """failed.json of every run under the roots that blew up and was not finished since."""
+    return sorted(p for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
+                  if not (p.parent / 'summary.json').exists())
+
+
 def failed_section(roots):
     """The runs that blew up (failed.json, no summary.json) and why: they are not in the tables above."""
-    failed = sorted(p for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
-                    if not (p.parent / 'summary.json').exists())
+    failed = failed_markers(roots)
     if not failed:
         return []
     lines = ['## Failed runs', '', '| run | cause | setting to change |', '|---|---|---|']
@@ -190,8 +195,7 @@ def cost_section(runs, incline, roots, slowest=6):
         top = max(sel, key=lambda r: r['cpu_s'])
         lines.append(f"| {kap:g} | {len(sel)} | {cpu.sum():.2f} | {np.median(cpu):.2f} | η = {top['eta']:g}, I = {top['I']:g} "
                      f"({top['cpu_s'] / 3600:.2f}) |")
-    failed = [p.parent for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
-              if not (p.parent / 'summary.json').exists()]
+    failed = [p.parent for p in failed_markers(roots)]
     failed_h = sum(cpu_of(d) for d in failed) / 3600
     incline_h = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline) / 3600
     shear_h = sum(r['cpu_s'] for r in rows) / 3600
