@@ -48,7 +48,7 @@ yade: deps
 plugin:
 	@install=$(yade_install); [ -n "$$install" ] || { echo "no YADE build cached: run 'make setup'"; exit 1; }; \
 	build=$$(dirname $$install)/build; libdir=$$(dirname $$(find $$install -name libyade.so -print -quit)); \
-	$(MAKE) --no-print-directory -C cohesive_law YADE_BUILD=$$build YADE_LIBDIR=$$libdir OUT=$(CURDIR)/$(BUILD)/plugin \
+	$(MAKE) --no-print-directory -C cohesive_law YADE_BUILD=$$build YADE_LIBDIR=$$libdir OUT=$(CURDIR)/$(BUILD)/plugin PLUGIN_FLAGS='$(PLUGIN_FLAGS)' \
 	  && { [ "$$(cat $(PREFIX)/.install 2>/dev/null)" = "$$install $$(sha256sum setup/make_prefix.sh | cut -c1-12)" ] \
 	       || bash setup/make_prefix.sh $$install $(PLUGIN) $(PREFIX); }
 

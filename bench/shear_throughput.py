@@ -2,8 +2,9 @@
 # path or YADE's stock engines; flat: the lean engines at the top level, reading and writing YADE's objects every
 # step, as before LeanStep): disk-steps per second of CPU in a steady cohesionless 2D cell sheared
 # at I = 0.05 under P = 1, started from the cell of bench/prepare_cell.py (the same as bench/lammps_shear.py).
-# Usage: bin/yade -j 1 -n -x bench/shear_throughput.py N [STEPS] [lean|flat|stock] [VERLET]
-# (VERLET: the collider's sweep distance in units of the smallest radius, default 0.1 as the scenes')
+# Usage: bin/yade -j 1 -n -x bench/shear_throughput.py N [STEPS] [lean|flat|stock] [VERLET] [WARM]
+# (VERLET: the collider's sweep distance in units of the smallest radius, default 0.1 as the scenes'; WARM: steps run
+# before the measured ones, default 1000)
 import sys
 import time
 
@@ -17,9 +18,10 @@ steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
 path = sys.argv[3] if len(sys.argv) > 3 else 'lean'
 lean = path != 'stock'
 verlet = float(sys.argv[4]) if len(sys.argv) > 4 else 0.1
+warm = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
 cell = load_cell(n)
 ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean', verlet=verlet)
-O.run(1000, True)  # the contacts' tangential springs build up again
+O.run(warm, True)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0

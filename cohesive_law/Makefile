@@ -7,6 +7,11 @@ endif
 include $(YADE_BUILD)/CMakeFiles/pkg_dem.dir/flags.make
 
 OUT ?= ../build/plugin
+# added to YADE's flags: -O3 (YADE's is -O2) and sqrt without errno (no check and library call after each), which
+# change no result (no fast-math; FMA contraction needs an -m flag not given). 7 % fewer instructions per step
+# (bench/step_instructions.py). PLUGIN_FLAGS: more, e.g. -g for a line-by-line profile.
+PLUGIN_OPT := -O3 -fno-math-errno
+PLUGIN_FLAGS ?=
 SOURCES := $(sort $(wildcard *.cpp))
 HEADERS := $(wildcard *.hpp *.h)
 
@@ -18,12 +23,17 @@ $(OUT)/libcohesive_law.so: $(OUT)/unity.o
 $(OUT)/unity.cpp: $(SOURCES) | $(OUT)
 	printf '#include "$(CURDIR)/%s"\n' $(SOURCES) > $@
 
-$(OUT)/unity.o: $(OUT)/unity.cpp $(SOURCES) $(HEADERS)
-	$(CXX) $(CXX_DEFINES) $(CXX_INCLUDES) -I$(CURDIR) $(CXX_FLAGS) -Wno-cpp -c $< -o $@
+# the extra flags in a file that changes only when they do, so that a change of them rebuilds
+$(OUT)/plugin_flags: FORCE | $(OUT)
+	@echo '$(PLUGIN_OPT) $(PLUGIN_FLAGS)' | cmp -s - $@ || echo '$(PLUGIN_OPT) $(PLUGIN_FLAGS)' > $@
+
+$(OUT)/unity.o: $(OUT)/unity.cpp $(SOURCES) $(HEADERS) $(OUT)/plugin_flags
+	$(CXX) $(CXX_DEFINES) $(CXX_INCLUDES) -I$(CURDIR) $(CXX_FLAGS) $(PLUGIN_OPT) $(PLUGIN_FLAGS) -Wno-cpp -c $< -o $@
 
 $(OUT):
 	mkdir -p $@
 
-.PHONY: clean
+.PHONY: clean FORCE
+FORCE:
 clean:
 	rm -rf $(OUT)
