@@ -39,6 +39,7 @@ void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
 	c.id1      = I->getId1();
 	c.id2      = I->getId2();
 	c.cellDist = I->cellDist;
+	c.imaged   = c.cellDist != Vector3i::Zero();
 	c.real     = false;
 	c.dirty    = false;
 	if (!I->isReal()) return;
@@ -58,6 +59,7 @@ void LeanState::refresh(size_t i)
 	const Handle& h = handles[i];
 	Contact&      c = contacts[i];
 	c.cellDist      = h.I->cellDist;
+	c.imaged        = c.cellDist != Vector3i::Zero();
 	if (!h.phys) return;
 	const CohesiveTensilePhys& p = *h.phys;
 	c.kn                         = p.kn;
@@ -244,12 +246,11 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			continue;
 		}
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		const Vector3i& cd     = c.cellDist;
-		const bool      across = periodic && (cd[0] || cd[1] || cd[2]); // most contacts are inside the cell
-		Real            bx = s2.x - s1.x, by = s2.y - s1.y;               // branch from 1 to 2
-		Real            dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;         // velocity of 2's image relative to 1
-		if (across) {
-			const Vector3r shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
+		Real bx = s2.x - s1.x, by = s2.y - s1.y;       // branch from 1 to 2
+		Real dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy; // velocity of 2's image relative to 1
+		if (periodic && c.imaged) {
+			const Vector3i& cd    = c.cellDist;
+			const Vector3r  shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
 			bx += shift[0];
 			by += shift[1];
 			dvx += shiftVel[0];
@@ -260,7 +261,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		const Real distSq = bx * bx + by * by;
 		if (!wasReal && distSq > (r1 + r2) * (r1 + r2)) continue; // still apart: a potential contact
 		const Real dist = std::sqrt(distSq);
-		const Real nx = bx / dist, ny = by / dist;
+		const Real inv  = 1 / dist; // one division for the three below (YADE's Ig2 divides for each)
+		const Real nx = bx * inv, ny = by * inv;
 		const Real h  = r1 + r2 - dist;
 		if (!(h > 0)) { // the contact ends: no force at a distance
 			if (wasReal) endContact(scene, i);
@@ -274,7 +276,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		c.nx            = nx;
 		c.ny            = ny;
 		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
-		const Real   alpha = (r1 + r2) / (r1 + r2 - h);
+		const Real   alpha = (r1 + r2) * inv; // (r1 + r2) / (r1 + r2 - h)
 		const Real   spin  = r1 * s1.spin + r2 * s2.spin;
 		const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
 		const Real   rvn = rvx * nx + rvy * ny;
@@ -319,6 +321,8 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	if (newton.damping != 0) throw std::runtime_error("DiskNewtonIntegrator: damping must be 0 (use NewtonIntegrator for numerical damping).");
 	if (scene->trackEnergy) throw std::runtime_error("DiskNewtonIntegrator: energy tracking is not supported (use NewtonIntegrator).");
 	ForceContainer& forces = scene->forces;
+	const bool      noForces = forcesZeroIter == scene->iter && forces.synced; // no engine added any since the reset
+	forcesZeroIter           = -1;
 	forces.sync();
 	const Real dt   = scene->dt;
 	Cell&      cell = *scene->cell;
@@ -344,6 +348,17 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	const DiskNewtonIntegrator::BoxTest box = affine ? newton.boxTest(cell, dt, firstBoxIter == scene->iter)
 	                                                 : DiskNewtonIntegrator::BoxTest { true, Matrix3r::Identity(), Matrix3r::Identity(), 0 };
 	const bool pending    = loadsIter == scene->iter && !loadsInForces && loads.size() == disks.size(); // loads not in forces
+	const bool loadsOnly  = pending && noForces; // the loads are all the forces
+	// the boxes' test in scalars (Eigen's 3x3 products were a third of the integrator, not inlined): u = U (p - A ref)
+	const Matrix3r& A = box.A;
+	const Matrix3r& U = box.U;
+	const Real      g = box.g;
+	// In a cell that deforms in the plane only, a body at z = 0 (as every disk, with its box) has u_z = 0: its z row
+	// can only fail where its x row fails too (a margin <= 0), so it is left out, which changes no outcome. Likewise the
+	// kick's z terms, which add zeros.
+	const bool planarBoxes = A(0, 2) == 0 && A(1, 2) == 0 && A(2, 0) == 0 && A(2, 1) == 0 && U(0, 2) == 0 && U(1, 2) == 0
+	                         && U(2, 0) == 0 && U(2, 1) == 0;
+	const bool planarFlow  = dV(0, 2) == 0 && dV(1, 2) == 0 && dV(2, 0) == 0 && dV(2, 1) == 0 && dV(2, 2) == 0;
 
 	constexpr unsigned disk                = State::DOF_Z | State::DOF_RX | State::DOF_RY;
 	const Vector3r&    gravity             = newton.gravity;
@@ -358,17 +373,32 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 		if (!fixed) {
 			if (m.blockedDOFs != disk)
 				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(id) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
-			Vector3r f = forces.getForce(id), t = forces.getTorque(id);
-			if (pending) { // as if added to the forces: the same sums
+			Real fx, fy, tz;
+			if (loadsOnly) { // 0 + load, as below
 				const Load& l = loads[id];
-				if (l.fx != 0 || l.fy != 0) f += Vector3r(l.fx, l.fy, 0);
-				if (l.torque != 0) t += Vector3r(0, 0, l.torque);
+				fx            = l.fx;
+				fy            = l.fy;
+				tz            = l.torque;
+			} else {
+				Vector3r f = forces.getForce(id), t = forces.getTorque(id);
+				if (pending) { // as if added to the forces: the same sums
+					const Load& l = loads[id];
+					if (l.fx != 0 || l.fy != 0) f += Vector3r(l.fx, l.fy, 0);
+					if (l.torque != 0) t += Vector3r(0, 0, l.torque);
+				}
+				fx = f[0];
+				fy = f[1];
+				tz = t[2];
 			}
-			d.vx += dt * (f[0] / m.mass + gravity[0]);
-			d.vy += dt * (f[1] / m.mass + gravity[1]);
-			d.spin += dt * t[2] / m.inertiaZ;
+			d.vx += dt * (fx / m.mass + gravity[0]);
+			d.vy += dt * (fy / m.mass + gravity[1]);
+			d.spin += dt * tz / m.inertiaZ;
 		}
-		if (kick) { // the velocity change of the mean flow at this body
+		if (kick && planarFlow && m.z == 0) { // as below, without the terms that add zeros
+			d.vx += dV(0, 0) * d.x + dV(0, 1) * d.y;
+			d.vy += dV(1, 0) * d.x + dV(1, 1) * d.y;
+			d.spin += dSpinZ;
+		} else if (kick) { // the velocity change of the mean flow at this body
 			const Real x = d.x, y = d.y, z = m.z;
 			d.vx += dV(0, 0) * x + dV(0, 1) * y + dV(0, 2) * z;
 			d.vy += dV(1, 0) * x + dV(1, 1) * y + dV(1, 2) * z;
@@ -383,18 +413,38 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 			Real c, sn;
 			halfTurn(half, c, sn);
 			Quaternionr& q = m.ori; // (c, 0, 0, sn) * q, normalized
-			const Real w = c * q.w() - sn * q.z(), x = c * q.x() - sn * q.y(), y = c * q.y() + sn * q.x(), z = c * q.z() + sn * q.w();
-			const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
-			q            = Quaternionr(k * w, k * x, k * y, k * z);
+			if (q.x() == 0 && q.y() == 0) { // turned about z only, as a disk from rest: the same sums without the zeros
+				const Real w = c * q.w() - sn * q.z(), z = c * q.z() + sn * q.w();
+				const Real k = 1.5 - 0.5 * (w * w + z * z);
+				q.w()        = k * w;
+				q.z()        = k * z;
+			} else {
+				const Real w = c * q.w() - sn * q.z(), x = c * q.x() - sn * q.y(), y = c * q.y() + sn * q.x(), z = c * q.z() + sn * q.w();
+				const Real k = 1.5 - 0.5 * (w * w + x * x + y * y + z * z); // 1/|q| to round-off, |q| being 1 to round-off
+				q            = Quaternionr(k * w, k * x, k * y, k * z);
+			}
 		}
 		if (!m.bounded) continue;
 		// how far the body is from where the collider last saw it
 		const Vector3r& ref = m.refPos;
-		if (affine) { // carried along with the cell, in the boxes' frame
-			const Vector3r u = box.U * (Vector3r(d.x, d.y, m.z) - box.A * ref);
-			const Real     margin = (1 - box.g) * m.sweep - box.g * boxHalfWidthMax; // this body's (sweeps differ)
-			lowest                = lowest.cwiseMax((u.array() - margin).matrix());
-			highest               = highest.cwiseMin((u.array() + margin).matrix());
+		if (affine && planarBoxes && m.z == 0 && ref[2] == 0) { // as below, the x and y rows
+			const Real px = d.x - (A(0, 0) * ref[0] + A(0, 1) * ref[1]), py = d.y - (A(1, 0) * ref[0] + A(1, 1) * ref[1]);
+			const Real margin = (1 - g) * m.sweep - g * boxHalfWidthMax;
+			const Real ux = U(0, 0) * px + U(0, 1) * py, uy = U(1, 0) * px + U(1, 1) * py;
+			lowest[0]     = math::max(lowest[0], ux - margin);
+			highest[0]    = math::min(highest[0], ux + margin);
+			lowest[1]     = math::max(lowest[1], uy - margin);
+			highest[1]    = math::min(highest[1], uy + margin);
+		} else if (affine) { // carried along with the cell, in the boxes' frame
+			const Real p[3]   = { d.x - (A(0, 0) * ref[0] + A(0, 1) * ref[1] + A(0, 2) * ref[2]),
+                                            d.y - (A(1, 0) * ref[0] + A(1, 1) * ref[1] + A(1, 2) * ref[2]),
+                                            m.z - (A(2, 0) * ref[0] + A(2, 1) * ref[1] + A(2, 2) * ref[2]) };
+			const Real margin = (1 - g) * m.sweep - g * boxHalfWidthMax; // this body's (sweeps differ)
+			for (int k = 0; k < 3; k++) {
+				const Real u = U(k, 0) * p[0] + U(k, 1) * p[1] + U(k, 2) * p[2];
+				lowest[k]    = math::max(lowest[k], u - margin);
+				highest[k]   = math::min(highest[k], u + margin);
+			}
 		} else {
 			const Real disp     = math::max(math::abs(d.x - ref[0]), math::max(math::abs(d.y - ref[1]), math::abs(m.z - ref[2])));
 			maxDisplacementFlag = math::max(maxDisplacementFlag, (!disp || disp < m.sweep) ? Real(0.5) : Real(2));

@@ -50,12 +50,16 @@ struct LeanState {
 	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
 	long              loadsIter     = -1;    // the step they are of
 	bool              loadsInForces = false; // whether they were added to scene->forces already
+	// set by LeanStep: scene->forces was reset at step forcesZeroIter (with no permanent forces) and only the lean
+	// engines ran since, so it holds zeros and the integrator need not read it
+	long forcesZeroIter = -1;
 
 	// One entry per interaction of the container, in its order: the ids, image and physics read once (the
 	// physics and image again only when YADE's objects may have changed), the normal and shear force kept.
 	struct Contact {
 		Body::id_t id1, id2;
 		Vector3i   cellDist;
+		bool       imaged; // cellDist != 0: the second disk's image is in another cell (most contacts are inside the cell)
 		bool       real;
 		bool       dirty; // stepped since its objects were last written
 		Real       kn, ks, zeta, pullOff, mu, prevHdot;

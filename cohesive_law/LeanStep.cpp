@@ -59,6 +59,7 @@ bool LeanStep::lastStepOfRun() const
 bool LeanStep::runForeign(Engine& e)
 {
 	if (!e.isActivated()) return false;
+	state.forcesZeroIter = -1; // it may add forces
 	writeAll();
 	current = false;
 	e.action();
@@ -106,6 +107,7 @@ void LeanStep::action()
 				ran = runCollider(*collider);
 			} else if (dynamic_cast<ForceResetter*>(e.get())) { // the force container only
 				e->action();
+				state.forcesZeroIter = scene->forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
 			} else if (dynamic_cast<PlaneShearController*>(e.get()) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) {
 				ran = e->isActivated();
 				if (ran) e->action(); // the cell and the contact loop's stress sums only

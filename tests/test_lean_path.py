@@ -91,4 +91,6 @@ def test_collider_in_a_tilted_cell_runs_far_less_and_misses_no_contact(scene):
     assert reference['collider_runs'] == 3000 and lean['min_rate_tilt'] >= 0.9
     assert lean['collider_runs'] < 0.2 * 3000
     assert lean['missing'] == reference['missing'] and lean['mean_contacts'] == reference['mean_contacts']
-    assert np.abs(np.array(lean['positions']) - np.array(reference['positions'])).max() < 1e-8
+    # the two runs sum the contacts in another order; the round-off grows in the dense flow, to 0.9e-8 and 1.3e-8 d here
+    # with two builds of the same code. A contact missed for one step moves its disks by ~kn h dt^2 / m ~ 1e-5 d.
+    assert np.abs(np.array(lean['positions']) - np.array(reference['positions'])).max() < 1e-7
