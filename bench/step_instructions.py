@@ -23,11 +23,11 @@ PARTS = {  # what is reported: a label and a pattern of callgrind_annotate's fun
 }
 
 
-def count(tree, n, steps, warm, cache_sim, work):
+def count(tree, n, steps, warm, cache_sim, ll, work):
     """Inclusive event counts per part, for one run of `steps` measured steps."""
     out = Path(work) / f'cg.{steps}.%p'
     cmd = ['valgrind', '--tool=callgrind', '--trace-children=yes', f'--callgrind-out-file={out}',
-           "--toggle-collect=yade::LeanStep::action()", *(['--cache-sim=yes'] if cache_sim else []),
+           "--toggle-collect=yade::LeanStep::action()", *(['--cache-sim=yes'] if cache_sim else []), *([f'--LL={ll}'] if ll else []),
            f'{tree}/bin/yade', '-j', '1', '-n', '-x', f'{tree}/bench/shear_throughput.py', str(n), str(steps), 'lean', '0.1', str(warm)]
     log = subprocess.run(cmd, capture_output=True, text=True, cwd=tree)
     if 'RESULT' not in log.stdout:
@@ -61,10 +61,12 @@ def main():
     ap.add_argument('--warm', type=int, default=200, help='steps before the measured ones, in both runs')
     ap.add_argument('--tree', default=str(Path(__file__).resolve().parent.parent), help='the checkout to measure (its bin/yade and plugin)')
     ap.add_argument('--cache-sim', action='store_true', help="also valgrind's simulated cache misses (D1mr: first level, DLmr: last level)")
+    ap.add_argument('--ll', help="the last level valgrind simulates, size,associativity,line (e.g. 524288,8,64: a core's L2 of 512 KiB, "
+                                 "the level beyond which a miss costs most here; default: the host's last level)")
     a = ap.parse_args()
     with tempfile.TemporaryDirectory() as work:
-        events, one = count(a.tree, a.n, a.steps, a.warm, a.cache_sim, work)
-        _, two = count(a.tree, a.n, 2 * a.steps, a.warm, a.cache_sim, work)
+        events, one = count(a.tree, a.n, a.steps, a.warm, a.cache_sim or bool(a.ll), a.ll, work)
+        _, two = count(a.tree, a.n, 2 * a.steps, a.warm, a.cache_sim or bool(a.ll), a.ll, work)
     shown = [e for e in events if e in ('Ir', 'D1mr', 'DLmr', 'D1mw', 'DLmw')]
     print(f'# {a.tree}: n = {a.n}, per disk-step over {a.steps} steps (after {a.warm} + {a.steps}), inclusive')
     print('part'.ljust(12) + ''.join(e.rjust(10) for e in shown))
