@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-instructions stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -27,6 +27,7 @@ help:
 	@echo "make shear-table  the shear campaign as a yade-batch table"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
+	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
 	@echo "make time-to-answer time steps to mu* +- TARGET (0.005) at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer_*.json)"
@@ -121,6 +122,12 @@ bench-lammps: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.js
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps --together --repeats 5 --csv results/vs_lammps_together.csv
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps-hooke --together --repeats 5 --csv results/vs_lammps_hooke_together.csv
+
+# instructions per disk-step by part of the lean step, counted by valgrind's callgrind (repeatable on a loaded host);
+# LL=size,assoc,line simulates that cache as the last level (e.g. a core's L2: 524288,8,64)
+BENCH_N ?= 1000
+bench-instructions: plugin $(BENCH_CELLS)/cell_n$(BENCH_N).json
+	BENCH_CELLS=$(BENCH_CELLS) $(PYTHON) bench/step_instructions.py --n $(BENCH_N) $(if $(LL),--ll $(LL))
 
 # disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
 bench-n: plugin
