@@ -112,11 +112,12 @@ void LayerStressIntegrator::sampleArrays(const LeanState& state)
 		        }
 	        },
 	        [&](auto&& visit) { // this step's contacts, as the contact step left them (CohesiveTensilePhys: N n and T)
-		        for (size_t i = 0; i < state.contacts.size(); i++) {
+		        for (size_t i = 0; i < state.pairs.size(); i++) {
+			        const LeanState::Pair& p = state.pairs[i];
+			        if (!p.real) continue;
 			        const LeanState::Contact& c = state.contacts[i];
-			        if (!c.real) continue;
-			        const Real N = state.outcomes[i].N;
-			        visit(c.id1, c.id2, c.cellDist, N * c.nx + c.tx, N * c.ny + c.ty);
+			        const Real                N = state.outcomes[i].N;
+			        visit(p.id1, p.id2, c.cellDist, N * c.nx + c.tx, N * c.ny + c.ty);
 		        }
 	        });
 }

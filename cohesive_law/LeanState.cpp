@@ -32,23 +32,24 @@ namespace {
 void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
 {
 	Handle&  h = handles[i];
+	Pair&    p = pairs[i];
 	Contact& c = contacts[i];
 	h.I        = I;
 	h.geom     = nullptr;
 	h.phys     = nullptr;
-	c.id1      = I->getId1();
-	c.id2      = I->getId2();
+	p.id1      = I->getId1();
+	p.id2      = I->getId2();
 	c.cellDist = I->cellDist;
-	c.imaged   = c.cellDist != Vector3i::Zero();
-	c.real     = false;
-	c.dirty    = false;
+	p.imaged   = c.cellDist != Vector3i::Zero();
+	p.real     = false;
+	p.dirty    = false;
 	if (!I->isReal()) return;
 	h.geom = dynamic_cast<ScGeom*>(I->geom.get());
 	h.phys = dynamic_cast<CohesiveTensilePhys*>(I->phys.get());
 	if (!h.geom || !h.phys)
 		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(I->getId1()) + "+#" + std::to_string(I->getId2())
 		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
-	c.real = true;
+	p.real = true;
 	c.nx   = h.geom->normal[0];
 	c.ny   = h.geom->normal[1];
 	refresh(i); // the physics' values
@@ -59,7 +60,7 @@ void LeanState::refresh(size_t i)
 	const Handle& h = handles[i];
 	Contact&      c = contacts[i];
 	c.cellDist      = h.I->cellDist;
-	c.imaged        = c.cellDist != Vector3i::Zero();
+	pairs[i].imaged = c.cellDist != Vector3i::Zero();
 	if (!h.phys) return;
 	const CohesiveTensilePhys& p = *h.phys;
 	c.kn                         = p.kn;
@@ -92,7 +93,7 @@ void LeanState::readBoxes(Scene* scene)
 void LeanState::followContainer(Scene* scene)
 {
 	InteractionContainer& container = *scene->interactions;
-	const size_t          n = container.size(), old = contacts.size();
+	const size_t          n = container.size(), old = pairs.size();
 	outcomesIter = -1;
 	size_t first = 0; // below it, every interaction is where it was
 	while (first < std::min(n, old) && container[first] == handles[first].I)
@@ -101,6 +102,7 @@ void LeanState::followContainer(Scene* scene)
 	// the entries whose interaction left their index (an erase moves the last interaction into the gap; the erased are
 	// dropped), by interaction, to be put where it is now
 	struct Entry {
+		Pair    pair;
 		Contact contact;
 		Outcome outcome;
 		Handle  handle;
@@ -109,9 +111,10 @@ void LeanState::followContainer(Scene* scene)
 	for (size_t k = first; k < old; k++)
 		if (k >= n || container[k] != handles[k].I) {
 			const Interaction* I = handles[k].I.get();
-			away.emplace(I, Entry { contacts[k], outcomes[k], std::move(handles[k]) });
+			away.emplace(I, Entry { pairs[k], contacts[k], outcomes[k], std::move(handles[k]) });
 			handles[k] = Handle { nullptr, nullptr, nullptr };
 		}
+	pairs.resize(n);
 	contacts.resize(n);
 	outcomes.resize(n);
 	handles.resize(n);
@@ -122,6 +125,7 @@ void LeanState::followContainer(Scene* scene)
 			loadContact(i, container[i]);
 			continue;
 		}
+		pairs[i]    = it->second.pair;
 		contacts[i] = it->second.contact;
 		outcomes[i] = it->second.outcome;
 		handles[i]  = std::move(it->second.handle);
@@ -130,10 +134,10 @@ void LeanState::followContainer(Scene* scene)
 
 void LeanState::writeContacts()
 {
-	for (size_t i = 0; i < contacts.size(); i++) {
-		Contact& c = contacts[i];
-		if (!c.dirty) continue;
-		c.dirty                = false;
+	for (size_t i = 0; i < pairs.size(); i++) {
+		if (!pairs[i].dirty) continue;
+		pairs[i].dirty         = false;
+		const Contact&       c = contacts[i];
 		const Outcome&       o = outcomes[i];
 		ScGeom&              g = *handles[i].geom;
 		CohesiveTensilePhys& p = *handles[i].phys;
@@ -178,7 +182,7 @@ void LeanState::addLoadsToForces(Scene* scene)
 
 void LeanState::makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny)
 {
-	const Contact& c  = contacts[i];
+	const Pair&    c  = pairs[i];
 	const Body*    b1 = Body::byId(c.id1, scene).get();
 	const Body*    b2 = Body::byId(c.id2, scene).get();
 	lean_state_detail::checkDisk(*b1);
@@ -204,8 +208,8 @@ void LeanState::endContact(Scene* scene, size_t i)
 	scene->interactions->requestErase(handles[i].I);
 	handles[i].geom   = nullptr;
 	handles[i].phys   = nullptr;
-	contacts[i].real  = false;
-	contacts[i].dirty = false;
+	pairs[i].real     = false;
+	pairs[i].dirty    = false;
 }
 
 void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, StressSums& sums)
@@ -237,10 +241,10 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		}
 	}
 	Real         sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
-	const size_t nContacts = contacts.size();
+	const size_t nContacts = pairs.size();
 	for (size_t i = 0; i < nContacts; i++) {
-		Contact&         c   = contacts[i];
-		const Body::id_t id1 = c.id1, id2 = c.id2;
+		Pair&            p   = pairs[i];
+		const Body::id_t id1 = p.id1, id2 = p.id2;
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
 			endContact(scene, i);
 			continue;
@@ -248,15 +252,15 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
 		Real bx = s2.x - s1.x, by = s2.y - s1.y;       // branch from 1 to 2
 		Real dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy; // velocity of 2's image relative to 1
-		if (periodic && c.imaged) {
-			const Vector3i& cd    = c.cellDist;
+		if (periodic && p.imaged) {
+			const Vector3i& cd    = contacts[i].cellDist;
 			const Vector3r  shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
 			bx += shift[0];
 			by += shift[1];
 			dvx += shiftVel[0];
 			dvy += shiftVel[1];
 		}
-		const bool wasReal = c.real;
+		const bool wasReal = p.real;
 		const Real r1 = s1.radius, r2 = s2.radius;
 		const Real distSq = bx * bx + by * by;
 		if (!wasReal && distSq > (r1 + r2) * (r1 + r2)) continue; // still apart: a potential contact
@@ -269,6 +273,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			continue;
 		}
 		if (!wasReal) makeReal(scene, i, r1, r2, nx, ny);
+		Contact& c = contacts[i];
 		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
 		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
 		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
@@ -288,7 +293,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		c.prevHdot      = prev;
 		c.tx            = T[0];
 		c.ty            = T[1];
-		c.dirty         = true;
+		p.dirty         = true;
 		const Real fx   = -N * nx - T[0], fy = -N * ny - T[1]; // on body 1
 		const Real nxf  = nx * fy - ny * fx;                   // z of n x f
 		loads[id1].fx += fx;

@@ -55,14 +55,18 @@ struct LeanState {
 	long forcesZeroIter = -1;
 
 	// One entry per interaction of the container, in its order: the ids, image and physics read once (the
-	// physics and image again only when YADE's objects may have changed), the normal and shear force kept.
-	struct Contact {
+	// physics and image again only when YADE's objects may have changed), the normal and shear force kept. In two
+	// arrays: what every entry's step reads (Pair, 12 bytes), and what only a real contact's does (Contact, 96 bytes),
+	// so that the potential contacts, 60 % of the entries, stream an eighth of the bytes.
+	struct Pair {
 		Body::id_t id1, id2;
-		Vector3i   cellDist;
 		bool       imaged; // cellDist != 0: the second disk's image is in another cell (most contacts are inside the cell)
 		bool       real;
 		bool       dirty; // stepped since its objects were last written
-		Real       kn, ks, zeta, pullOff, mu, prevHdot;
+	};
+	struct Contact {
+		Vector3i cellDist;
+		Real     kn, ks, zeta, pullOff, mu, prevHdot;
 		Real       tx, ty; // the elastic tangential force (CohesiveTensilePhys::shearForce)
 		Real       nx, ny; // the normal at the last step
 	};
@@ -75,6 +79,7 @@ struct LeanState {
 		ScGeom*                 geom;
 		CohesiveTensilePhys*    phys;
 	};
+	std::vector<Pair>    pairs;
 	std::vector<Contact> contacts;
 	std::vector<Outcome> outcomes;
 	long                 outcomesIter = -1; // the step of the outcomes, if the contacts were not read again since
@@ -187,6 +192,7 @@ inline void LeanState::readContacts(Scene* scene)
 {
 	InteractionContainer& container = *scene->interactions;
 	const size_t          n         = container.size();
+	pairs.resize(n);
 	contacts.resize(n);
 	outcomes.resize(n);
 	handles.resize(n);
