@@ -162,10 +162,10 @@ def test_batch_mode_runs_each_table_line(tmp_path):
 @pytest.mark.slow
 def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_path):
     source, _ = runs(0.1, 0, 15, 3)
-    fresh, _ = runs(0.2, 0, 8, 2)
-    warm, _ = finished(tmp_path / 'warm', I=0.2, eta=0, n=200, strain=8, transient_strain=2,
+    fresh, _ = runs(0.2, 0, 16, 2)
+    warm, _ = finished(tmp_path / 'warm', I=0.2, eta=0, n=200, strain=16, transient_strain=2,
                        start_from=source['params']['out'])
-    # the new rate is imposed: the old one would give a slope of 0.5. At n = 200 over 6 strain units the slope
+    # the new rate is imposed: the old one would give a slope of 0.5. At n = 200 over 14 strain units the slope
     # wanders by several per cent on a strain unit or more, longer than its blocks resolve (1.029 +- 0.006 in
     # a CI run; 0.95-1.07 measured at n = 1000), hence a resolution of 0.06 rather than the block error alone
     slope, err = profile_slope(warm)
@@ -173,8 +173,13 @@ def test_warm_start_from_another_rate_reaches_the_fresh_steady_state(runs, tmp_p
     assert warm['stress_time_mean']['syy'] == pytest.approx(1.0, abs=0.03)  # the law's steady rule; fresh runs at I = 0.2 show +2-3 %
     a, b = warm['mu_star'], fresh['mu_star']
     assert abs(a['mean'] - b['mean']) < 3 * np.hypot(a['err'], b['err'])
-    assert abs(warm['steady']['nu']['mean'] - fresh['steady']['nu']['mean']) < 3 * np.hypot(
-        warm['steady']['nu']['err'], fresh['steady']['nu']['err']) + 0.002
+    # nu at n = 200 wanders by ~0.007 over a few strain units, longer than its blocks resolve (0.750-0.764 within one
+    # 8-strain run), hence 0.005 on top of the block errors and 16 strain units; the source's nu (I = 0.1), which a
+    # warm start that kept its old state would show, lies further off than that
+    nu_warm, nu_fresh, nu_source = (r['steady']['nu'] for r in (warm, fresh, source))
+    tolerance = 3 * np.hypot(nu_warm['err'], nu_fresh['err']) + 0.005
+    print(nu_warm, nu_fresh, nu_source, tolerance)
+    assert abs(nu_warm['mean'] - nu_fresh['mean']) < tolerance < abs(nu_source['mean'] - nu_fresh['mean'])
 
 
 @pytest.mark.slow
