@@ -182,9 +182,9 @@ void LeanState::addLoadsToForces(Scene* scene)
 
 void LeanState::makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny)
 {
-	const Pair&    c  = pairs[i];
-	const Body*    b1 = Body::byId(c.id1, scene).get();
-	const Body*    b2 = Body::byId(c.id2, scene).get();
+	const Pair&    p  = pairs[i];
+	const Body*    b1 = Body::byId(p.id1, scene).get();
+	const Body*    b2 = Body::byId(p.id2, scene).get();
 	lean_state_detail::checkDisk(*b1);
 	lean_state_detail::checkDisk(*b2);
 	const shared_ptr<Interaction>& I = handles[i].I;
@@ -196,8 +196,8 @@ void LeanState::makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real
 	I->phys                          = CohesiveTensilePhys::between(
                 static_cast<const CohesiveTensileMat&>(*b1->material),
                 static_cast<const CohesiveTensileMat&>(*b2->material),
-                massForCollision(c.id1, scene),
-                massForCollision(c.id2, scene));
+                massForCollision(p.id1, scene),
+                massForCollision(p.id2, scene));
 	I->iterMadeReal = scene->iter;
 	const shared_ptr<Interaction> held = I; // loadContact replaces the handle it is read from
 	loadContact(i, held);
