@@ -7,7 +7,6 @@
 # and takes the difference, so the set-up (Python, the cell) cancels; the functions are counted inclusively.
 # Usage: python3 bench/step_instructions.py [--n 1000] [--steps 200] [--warm 200] [--tree .] [--cache-sim]
 import argparse
-import os
 import re
 import subprocess
 import tempfile
@@ -74,8 +73,6 @@ def main():
         if label in one and label in two:
             per = [(two[label][e] - one[label][e]) / (a.n * a.steps) for e in shown]
             print(label.ljust(12) + ''.join(f'{v:10.2f}' for v in per))
-    if os.environ.get('STEP_INSTRUCTIONS_RAW'):
-        print(one, two)
 
 
 if __name__ == '__main__':

@@ -359,8 +359,7 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	const Matrix3r& U = box.U;
 	const Real      g = box.g;
 	// In a cell that deforms in the plane only, a body at z = 0 (as every disk, with its box) has u_z = 0: its z row
-	// can only fail where its x row fails too (a margin <= 0), so it is left out, which changes no outcome. Likewise the
-	// kick's z terms, which add zeros.
+	// can only fail where its x row fails too (a margin <= 0), so it is left out, which changes no outcome
 	const bool planarBoxes = A(0, 2) == 0 && A(1, 2) == 0 && A(2, 0) == 0 && A(2, 1) == 0 && U(0, 2) == 0 && U(1, 2) == 0
 	                         && U(2, 0) == 0 && U(2, 1) == 0;
 	const bool planarFlow  = dV(0, 2) == 0 && dV(1, 2) == 0 && dV(2, 0) == 0 && dV(2, 1) == 0 && dV(2, 2) == 0;
@@ -399,15 +398,16 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 			d.vy += dt * (fy / m.mass + gravity[1]);
 			d.spin += dt * tz / m.inertiaZ;
 		}
-		if (kick && planarFlow && m.z == 0) { // as below, without the terms that add zeros
-			d.vx += dV(0, 0) * d.x + dV(0, 1) * d.y;
-			d.vy += dV(1, 0) * d.x + dV(1, 1) * d.y;
-			d.spin += dSpinZ;
-		} else if (kick) { // the velocity change of the mean flow at this body
+		if (kick) { // the velocity change of the mean flow at this body; in a planar flow at z = 0 the z terms add zeros
 			const Real x = d.x, y = d.y, z = m.z;
-			d.vx += dV(0, 0) * x + dV(0, 1) * y + dV(0, 2) * z;
-			d.vy += dV(1, 0) * x + dV(1, 1) * y + dV(1, 2) * z;
-			m.vz += dV(2, 0) * x + dV(2, 1) * y + dV(2, 2) * z;
+			Real       kx = dV(0, 0) * x + dV(0, 1) * y, ky = dV(1, 0) * x + dV(1, 1) * y;
+			if (!(planarFlow && z == 0)) {
+				kx += dV(0, 2) * z;
+				ky += dV(1, 2) * z;
+				m.vz += dV(2, 0) * x + dV(2, 1) * y + dV(2, 2) * z;
+			}
+			d.vx += kx;
+			d.vy += ky;
 			d.spin += dSpinZ;
 		}
 		d.x += d.vx * dt;
@@ -432,23 +432,22 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 		if (!m.bounded) continue;
 		// how far the body is from where the collider last saw it
 		const Vector3r& ref = m.refPos;
-		if (affine && planarBoxes && m.z == 0 && ref[2] == 0) { // as below, the x and y rows
-			const Real px = d.x - (A(0, 0) * ref[0] + A(0, 1) * ref[1]), py = d.y - (A(1, 0) * ref[0] + A(1, 1) * ref[1]);
-			const Real margin = (1 - g) * m.sweep - g * boxHalfWidthMax;
-			const Real ux = U(0, 0) * px + U(0, 1) * py, uy = U(1, 0) * px + U(1, 1) * py;
-			lowest[0]     = math::max(lowest[0], ux - margin);
-			highest[0]    = math::min(highest[0], ux + margin);
-			lowest[1]     = math::max(lowest[1], uy - margin);
-			highest[1]    = math::min(highest[1], uy + margin);
-		} else if (affine) { // carried along with the cell, in the boxes' frame
-			const Real p[3]   = { d.x - (A(0, 0) * ref[0] + A(0, 1) * ref[1] + A(0, 2) * ref[2]),
-                                            d.y - (A(1, 0) * ref[0] + A(1, 1) * ref[1] + A(1, 2) * ref[2]),
-                                            m.z - (A(2, 0) * ref[0] + A(2, 1) * ref[1] + A(2, 2) * ref[2]) };
+		if (affine) { // carried along with the cell, in the boxes' frame: u = U (p - A ref); for a disk at z = 0 in a
+			// planar cell the z row (u_z = 0) can fail only where the x row fails, and the z terms add zeros
+			const int  rows   = planarBoxes && m.z == 0 && ref[2] == 0 ? 2 : 3;
+			const Real pos[3] = { d.x, d.y, m.z };
+			Real       p[3]   = { 0, 0, 0 };
+			for (int k = 0; k < rows; k++) {
+				Real a = A(k, 0) * ref[0] + A(k, 1) * ref[1];
+				if (rows == 3) a += A(k, 2) * ref[2];
+				p[k] = pos[k] - a;
+			}
 			const Real margin = (1 - g) * m.sweep - g * boxHalfWidthMax; // this body's (sweeps differ)
-			for (int k = 0; k < 3; k++) {
-				const Real u = U(k, 0) * p[0] + U(k, 1) * p[1] + U(k, 2) * p[2];
-				lowest[k]    = math::max(lowest[k], u - margin);
-				highest[k]   = math::min(highest[k], u + margin);
+			for (int k = 0; k < rows; k++) {
+				Real u = U(k, 0) * p[0] + U(k, 1) * p[1];
+				if (rows == 3) u += U(k, 2) * p[2];
+				lowest[k]  = math::max(lowest[k], u - margin);
+				highest[k] = math::min(highest[k], u + margin);
 			}
 		} else {
 			const Real disp     = math::max(math::abs(d.x - ref[0]), math::max(math::abs(d.y - ref[1]), math::abs(m.z - ref[2])));
