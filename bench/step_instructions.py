@@ -64,8 +64,9 @@ def main():
                                  "the level beyond which a miss costs most here; default: the host's last level)")
     a = ap.parse_args()
     with tempfile.TemporaryDirectory() as work:
-        events, one = count(a.tree, a.n, a.steps, a.warm, a.cache_sim or bool(a.ll), a.ll, work)
-        _, two = count(a.tree, a.n, 2 * a.steps, a.warm, a.cache_sim or bool(a.ll), a.ll, work)
+        cache_sim = a.cache_sim or bool(a.ll)
+        events, one = count(a.tree, a.n, a.steps, a.warm, cache_sim, a.ll, work)
+        _, two = count(a.tree, a.n, 2 * a.steps, a.warm, cache_sim, a.ll, work)
     shown = [e for e in events if e in ('Ir', 'D1mr', 'DLmr', 'D1mw', 'DLmw')]
     print(f'# {a.tree}: n = {a.n}, per disk-step over {a.steps} steps (after {a.warm} + {a.steps}), inclusive')
     print('part'.ljust(12) + ''.join(e.rjust(10) for e in shown))
