@@ -104,8 +104,10 @@ def ramp_rate_lines(summaries):
 def incline_section(incline):
     lines = ['## Incline', '', '| protocol | Bo_g | θ | κ | regime | stopping angle | bulk μ* ± err (tan θ) | unsteadiness | '
              'bulk I | plug (d) | surface v | wall (s) |', '|---|---|---|---|---|---|---|---|---|---|---|---|']
-    for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'])):
+    for s, _ in sorted(incline, key=lambda t: (t[0]['params']['protocol'], t[0]['params']['Bo'], t[0]['params']['theta'],
+                                               -t[0]['params']['ramp_rate'])):
         p = s['params']
+        protocol = f"ramp {p['ramp_rate']:g}°/t" if p['protocol'] == 'ramp' else p['protocol']
         stop = stopping_angle(s)
         stop = f'{stop:.2f}°' if stop is not None else ('never flowed' if s.get('flowed') is False else '–')
         if 'bulk_mu_star' in s:
@@ -114,14 +116,15 @@ def incline_section(incline):
                     f"{s['surface_velocity']:.2f}")
         else:
             bulk = '– | – | – | – | –'
-        lines.append(f"| {p['protocol']} | {p['Bo']:g} | {p['theta']:g}° | {p['kappa']:g} | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
+        lines.append(f"| {protocol} | {p['Bo']:g} | {p['theta']:g}° | {p['kappa']:g} | {s['regime']} | {stop} | {bulk} | {s.get('wall_time_s', 0):.0f} |")
     ramps = [(s, s['ramp_windows']) for s, _ in incline if s.get('ramp_windows')]
     if ramps:
         lines += ['', 'Ramp windows (profiles averaged over each span of slope):', '',
-                  '| Bo_g | κ | θ window | bulk μ* (tan θ) | unsteadiness | bulk I | plug (d) | surface v |', '|---|---|---|---|---|---|---|---|']
-        for s, windows in ramps:
+                  '| Bo_g | κ | rate (°/t) | θ window | bulk μ* (tan θ) | unsteadiness | bulk I | plug (d) | surface v |',
+                  '|---|---|---|---|---|---|---|---|---|']
+        for s, windows in sorted(ramps, key=lambda t: (t[0]['params']['Bo'], -t[0]['params']['ramp_rate'])):
             for w in windows:
-                lines.append(f"| {s['params']['Bo']:g} | {s['params']['kappa']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
+                lines.append(f"| {s['params']['Bo']:g} | {s['params']['kappa']:g} | {s['params']['ramp_rate']:g} | {w['theta_from']:.1f}–{w['theta_to']:.1f}° | {w['bulk_mu_star']:.4f} "
                              f"({w['tan_theta']:.4f}) | {w.get('bulk_unsteadiness', float('nan')):+.3f} | {w['bulk_I_mean']:.3f} | "
                              f"{w['plug_thickness']:.1f} | {w['surface_velocity']:.2f} |")
     lines += ramp_rate_lines([s for s, _ in incline])
