@@ -326,7 +326,9 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	if (newton.damping != 0) throw std::runtime_error("DiskNewtonIntegrator: damping must be 0 (use NewtonIntegrator for numerical damping).");
 	if (scene->trackEnergy) throw std::runtime_error("DiskNewtonIntegrator: energy tracking is not supported (use NewtonIntegrator).");
 	ForceContainer& forces = scene->forces;
-	const bool      noForces = forcesZeroIter == scene->iter && forces.synced; // no engine added any since the reset
+	// no engine but the lean ones since the reset (any other clears the note); not forces.synced, which the collider
+	// clears when it sees a new body (ForceContainer::addMaxId) without adding any force
+	const bool      noForces = forcesZeroIter == scene->iter;
 	forcesZeroIter           = -1;
 	forces.sync();
 	const Real dt   = scene->dt;
@@ -353,7 +355,9 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	const DiskNewtonIntegrator::BoxTest box = affine ? newton.boxTest(cell, dt, firstBoxIter == scene->iter)
 	                                                 : DiskNewtonIntegrator::BoxTest { true, Matrix3r::Identity(), Matrix3r::Identity(), 0 };
 	const bool pending    = loadsIter == scene->iter && !loadsInForces && loads.size() == disks.size(); // loads not in forces
-	const bool loadsOnly  = pending && noForces; // the loads are all the forces
+	// the container holds zeros (LeanStep may even have left its reset to the next write-back): it is not read, and the
+	// forces are this step's loads, or none
+	const bool loadsOnly  = noForces;
 	// the boxes' test in scalars (Eigen's 3x3 products were a third of the integrator, not inlined): u = U (p - A ref)
 	const Matrix3r& A = box.A;
 	const Matrix3r& U = box.U;
@@ -378,12 +382,14 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 			if (m.blockedDOFs != disk)
 				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(id) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
 			Real fx, fy, tz;
-			if (loadsOnly) { // 0 + load, as below
+			if (loadsOnly && pending) { // 0 + load, as below
 				const Load& l = loads[id];
 				fx            = l.fx;
 				fy            = l.fy;
 				tz            = l.torque;
-			} else {
+			} else if (loadsOnly)
+				fx = fy = tz = 0;
+			else {
 				Vector3r f = forces.getForce(id), t = forces.getTorque(id);
 				if (pending) { // as if added to the forces: the same sums
 					const Load& l = loads[id];

@@ -41,6 +41,10 @@ void LeanStep::writeAll()
 {
 	state.writeBodies(scene);
 	state.writeContacts();
+	if (forcesResetDue) { // the reset ForceResetter left to this point (below)
+		scene->forces.reset(scene->iter);
+		forcesResetDue = false;
+	}
 	state.addLoadsToForces(scene); // this step's contact forces, for whoever reads O.forces
 	syncs++;
 }
@@ -106,8 +110,16 @@ void LeanStep::action()
 			} else if (auto* collider = dynamic_cast<InsertionSortCollider*>(e.get())) {
 				ran = runCollider(*collider);
 			} else if (dynamic_cast<ForceResetter*>(e.get())) { // the force container only
-				e->action();
-				state.forcesZeroIter = scene->forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
+				// Only a write-back lets anyone read the container, and the lean engines do not while it is due to
+				// hold zeros: the reset (a memset of 48 bytes a body) is left to the next write-back, unless the
+				// container holds what a reset keeps or must take now (permanent forces, forces added unsynced)
+				ForceContainer& forces = scene->forces;
+				if (forces.synced && !forces.getPermForceUsed()) forcesResetDue = true;
+				else {
+					e->action();
+					forcesResetDue = false;
+				}
+				state.forcesZeroIter = forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
 			} else if (dynamic_cast<PlaneShearController*>(e.get()) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) {
 				ran = e->isActivated();
 				if (ran) e->action(); // the cell and the contact loop's stress sums only

@@ -21,6 +21,7 @@ class DiskContactLoop;
 class LeanStep : public Collider {
 	LeanState state;
 	bool      current = false; // whether the arrays hold the state (else YADE's objects do, and are read first)
+	bool      forcesResetDue = false; // ForceResetter's reset of scene->forces, left to the next write-back
 	void      readAll();
 	void      writeAll();
 	bool      lastStepOfRun() const;
