@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-instructions stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-incline bench-instructions stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -27,6 +27,7 @@ help:
 	@echo "make shear-table  the shear campaign as a yade-batch table"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
+	@echo "make bench-incline the incline's step (gravity, fixed base, layer stresses): flowing-disk-steps/s, 3 repeats"
 	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
@@ -128,6 +129,15 @@ bench-lammps: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.js
 BENCH_N ?= 1000
 bench-instructions: plugin $(BENCH_CELLS)/cell_n$(BENCH_N).json
 	BENCH_CELLS=$(BENCH_CELLS) $(PYTHON) bench/step_instructions.py --n $(BENCH_N) $(if $(LL),--ll $(LL))
+
+# the incline's step: flowing-disk-steps per second from a flowing state of the campaign's incline (Bo = 50, 25 deg),
+# made once (40 time units) and kept with the cells
+INCLINE_STATE := $(BENCH_CELLS)/incline_Bo50_theta25_H30_L40/state.yade.gz
+$(INCLINE_STATE): | plugin
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py theta=25 Bo=50 H=30 L=40 kappa=1e4 duration=40 transient=0 \
+	  state_every=0 out=$(dir $@) 2>&1 | tail -n 1
+bench-incline: plugin $(INCLINE_STATE)
+	@for rep in 1 2 3; do OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/incline_throughput.py 2>/dev/null | grep RESULT; done
 
 # disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
 bench-n: plugin
