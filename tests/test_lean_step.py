@@ -43,6 +43,15 @@ def test_a_disk_added_between_runs_is_moved_and_touched(scene):
     assert_bit_for_bit(r)
 
 
+def test_deferred_force_reset_keeps_a_force_engines_forces_bit_for_bit(scene):
+    # without permanent forces the LeanStep leaves ForceResetter's reset to the next write-back; a ForceEngine (a
+    # foreign engine, after ForceResetter, before the contact loop) makes it happen there and adds its forces after it
+    a = scene('lean_vs_stock.py', {'case': 'incline', 'pullOff': 10, 'steps': 1000, 'forces': 'engine', 'compare': 'flat'})
+    print(a)
+    assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0
+    assert a['contacts'][0] == a['contacts'][1] > 100
+
+
 @pytest.mark.parametrize('case', ['shear', 'shear_flip', 'incline'])
 def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
     # the scenes of tests/test_lean_path.py (shear cell with its controller; the same cell flipping, which changes

@@ -3,7 +3,7 @@
 # angle, a row of fixed base grains, cohesion), 'shear_flip' (the shear cell tilted so that it flips
 # (Cell.flipFlippable) near the end, which changes the interactions' periodic images; and midway the
 # cohesion of the existing contacts doubled from Python, as plane_shear.py switches it on). With forces: a
-# ForceEngine before the contact loop and permanent forces and torques as well. With convert:
+# ForceEngine before the contact loop and permanent forces and torques as well (forces='engine': the ForceEngine only). With convert:
 # both start on the stock engines, the state
 # is saved and reloaded, and one goes on with contact_engines.lean_engines (as a warm start from a
 # state saved before the lean path). The lean engines run inside a LeanStep (their own arrays); with compare=flat
@@ -61,8 +61,9 @@ def build(lean, own_arrays=True):
         engines = scene_engines()
         set_engines(engines[:1] + [ForceEngine(ids=list(range(n // 2, n // 2 + 20)), force=(0.3, -0.2, 0))] + engines[1:],
                     own_arrays=own_arrays)
-        O.forces.setPermF(n // 3, Vector3(0.2, 0.1, 0))  # permanent forces
-        O.forces.setPermT(n // 3 + 1, Vector3(0, 0, 0.05))
+        if p['forces'] != 'engine':  # 'engine': the ForceEngine alone, so that ForceResetter's reset is deferred
+            O.forces.setPermF(n // 3, Vector3(0.2, 0.1, 0))  # permanent forces
+            O.forces.setPermT(n // 3 + 1, Vector3(0, 0, 0.05))
     if convert:
         O.run(200, True)
         O.saveTmp('before')
