@@ -108,7 +108,7 @@ void LayerStressIntegrator::sampleArrays(const LeanState& state)
 			        const LeanState::Disk&   d = state.disks[id];
 			        const LeanState::Motion& m = state.motion[id];
 			        if (d.radius < 0) continue;
-			        visit(id, d.x, d.y, m.dynamic, m.mass, d.vx, d.vy);
+			        visit(id, d.x, d.y, m.dynamic, d.mass, d.vx, d.vy);
 		        }
 	        },
 	        [&](auto&& visit) { // this step's contacts, as the contact step left them (CohesiveTensilePhys: N n and T)

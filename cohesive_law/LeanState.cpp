@@ -230,8 +230,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		const Matrix3r& L = scene->cell->velGrad;
 		for (size_t id = 0; id < nBodies; id++) {
 			const Disk& d = disks[id];
-			if (d.radius < 0 || !motion[id].dynamic) continue;
-			const Real m = motion[id].mass, ux = d.vx - L(0, 0) * d.x - L(0, 1) * d.y, uy = d.vy - L(1, 0) * d.x - L(1, 1) * d.y;
+			if (d.radius < 0 || d.mass == 0) continue; // no body, or not dynamic (a dynamic body of no mass adds zeros)
+			const Real m = d.mass, ux = d.vx - L(0, 0) * d.x - L(0, 1) * d.y, uy = d.vy - L(1, 0) * d.x - L(1, 1) * d.y;
 			mass += m;
 			mux += m * ux;
 			muy += m * uy;
@@ -400,9 +400,9 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 				fy = f[1];
 				tz = t[2];
 			}
-			d.vx += dt * (fx / m.mass + gravity[0]);
-			d.vy += dt * (fy / m.mass + gravity[1]);
-			d.spin += dt * tz / m.inertiaZ;
+			d.vx += dt * (fx / d.mass + gravity[0]);
+			d.vy += dt * (fy / d.mass + gravity[1]);
+			d.spin += dt * tz / d.inertiaZ;
 		}
 		if (kick) { // the velocity change of the mean flow at this body; in a planar flow at z = 0 the z terms add zeros
 			const Real x = d.x, y = d.y, z = m.z;

@@ -27,16 +27,18 @@ namespace yade {
 class DiskNewtonIntegrator;
 
 struct LeanState {
-	// what the contact loop reads of a disk, 48 bytes
-	struct Disk {
+	// what the contact step reads of a disk, and the integrator of its mass: one cache line (a contact's disks are
+	// read out of order, and at 48 bytes half of them took two lines), so that the kinetic stress reads nothing else
+	struct alignas(64) Disk {
 		Real x, y, vx, vy, spin;
-		Real radius; // < 0: no body with this id
+		Real radius;   // < 0: no body with this id
+		Real mass;     // 0 for a body that is not dynamic: no step uses its mass, and the kinetic stress leaves it out
+		Real inertiaZ;
 	};
 	// the rest of a body, for the integrator
 	struct Motion {
 		Real        z, vz;
 		Quaternionr ori;
-		Real        mass, inertiaZ;
 		Vector3r    refPos;           // the box's reference position (the collider's), where it has a box
 		Real        sweep; // its sweep length
 		unsigned    blockedDOFs;
@@ -165,21 +167,21 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		prefetchForIntegration(bodies, id);
 		const Body* b = bodies[id].get();
 		if (!b) {
-			disks[id] = Disk { 0, 0, 0, 0, 0, -1 };
+			disks[id] = Disk { 0, 0, 0, 0, 0, -1, 0, 0 };
 			continue;
 		}
 		const State&    st  = *b->state;
 		const Vector3r& pos = st.se3.position; // st.pos, without the load of the reference (prefetch_bodies.h)
-		disks[id]           = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], lean_state_detail::radiusOf(*b) };
+		const bool      dynamic = b->isDynamic();
+		disks[id] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], lean_state_detail::radiusOf(*b), dynamic ? st.mass : 0,
+			           st.inertia[2] };
 		Motion& m           = motion[id];
 		m.z                 = pos[2];
 		m.vz                = st.vel[2];
 		m.ori               = st.se3.orientation;
-		m.mass              = st.mass;
-		m.inertiaZ          = st.inertia[2];
 		m.blockedDOFs       = unsigned(st.blockedDOFs);
 		m.clump             = b->isClump() || b->isClumpMember();
-		m.dynamic           = b->isDynamic();
+		m.dynamic           = dynamic;
 		m.bounded           = bool(b->bound);
 		if (m.bounded) {
 			readBox(m, *b->bound, first);
