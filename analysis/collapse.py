@@ -8,8 +8,10 @@ points at fixed I:
 
 A candidate collapses the data when points with the same value of it have the same mu*, whatever eta and
 kappa are. The test of each: pairs of points with (nearly) the same candidate value and eta differing by a
-factor of 3 or more; their difference in units of the combined error. And the collapse quality over all
-points: each point against the line through its neighbours in the candidate (roughness).
+factor of 3 or more; their difference in units of the combined error, less what the difference of their
+candidate values (up to 15 %) accounts for along the points' mean slope. And the collapse quality over all
+points: each point against the line through its neighbours in the candidate (roughness). The fitted power
+eta / kappa^alpha is put to the same pair test at its best alpha ('power').
 
     python3 -m analysis.collapse RUNS_DIR [--out collapse.json] [--figure DIR]
 """
@@ -26,6 +28,7 @@ CANDIDATES = {  # name: (exponent alpha of eta / kappa^alpha, the variable's val
     'range': (1.0, lambda eta, k: 4 * eta / k, 'attraction range 4 Nc/kn (d)'),
     'energy': (0.5, lambda eta, k: 8 * eta ** 2 / (3 * k), 'adhesion energy 8 Nc²/(3 kn) (P d²)'),
 }
+POWER = 'power'  # eta / kappa^alpha with the best alpha at each I, tested as the candidates above
 SAME = 0.15      # candidate values within 15 % count as the same
 ETA_FACTOR = 3   # ... for a pair whose eta differ by at least this factor
 
@@ -69,16 +72,25 @@ def best_alpha(pts, alphas=np.linspace(0, 1.5, 151)):
     return float(alphas[np.nanargmin(r)]), alphas, r
 
 
-def pairs(pts, name):
-    """Pairs of points whose candidate values agree within SAME and whose eta differ by ETA_FACTOR or more:
-    [(point a, point b, candidate a, candidate b, z = (mu_a - mu_b) / combined error)]."""
-    _, f, _ = CANDIDATES[name]
+def slope(pts, f):
+    """d mu* / d ln(candidate) of the weighted straight line through all the points: what a difference of up to
+    SAME in the candidate alone moves mu* by, where the points lie on one curve."""
+    x = np.log([f(p[0], p[1]) for p in pts])
+    v, e = np.array([p[2] for p in pts]), np.array([p[3] for p in pts])
+    return float(np.polyfit(x, v, 1, w=1 / e)[0]) if len(pts) >= 2 and np.ptp(x) > 0 else 0.0
+
+
+def pairs(pts, f):
+    """Pairs of points whose candidate values f(eta, kappa) agree within SAME and whose eta differ by ETA_FACTOR or
+    more: [(point a, point b, candidate a, candidate b, z)], z the difference of their mu* in units of the combined
+    error, less what the candidate's own difference accounts for along the points' mean slope (slope above)."""
+    s = slope(pts, f)
     out = []
     for i, a in enumerate(pts):
         for b in pts[i + 1:]:
             ca, cb = f(a[0], a[1]), f(b[0], b[1])
             if abs(ca / cb - 1) <= SAME and max(a[0], b[0]) / min(a[0], b[0]) >= ETA_FACTOR:
-                out.append((a, b, ca, cb, (a[2] - b[2]) / np.hypot(a[3], b[3])))
+                out.append((a, b, ca, cb, (a[2] - b[2] - s * np.log(ca / cb)) / np.hypot(a[3], b[3])))
     return out
 
 
@@ -91,13 +103,18 @@ def analyse(runs, I_values=(0.025, 0.1, 0.2)):
             continue  # one stiffness only: nothing to collapse
         res = {'points': [dict(zip(('eta', 'kappa', 'mu', 'mu_err'), p)) for p in pts]}
         eta, k, v, e = (np.array(c) for c in zip(*pts))
-        for name, (alpha, f, _) in CANDIDATES.items():
-            res[name] = {'roughness': roughness(f(eta, k), v, e),
-                         'pairs': [{'a': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), a)),
-                                    'b': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), b)), 'z': float(z)}
-                                   for a, b, _, _, z in pairs(pts, name)]}
+        def tested(f):
+            return {'roughness': roughness(f(eta, k), v, e),
+                    'pairs': [{'a': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), a)),
+                               'b': dict(zip(('eta', 'kappa', 'mu', 'mu_err'), b)), 'z': float(z)}
+                              for a, b, _, _, z in pairs(pts, f)]}
+        for name, (_, f, _) in CANDIDATES.items():
+            res[name] = tested(f)
         res['alpha'], alphas, r = best_alpha(pts)
         res['alpha_roughness'] = float(np.nanmin(r))
+        # the fitted power, put to the same test: pairs with the same eta / kappa^alpha and eta 3x apart (its alpha
+        # comes from these points, so a pair it fails is the stronger evidence)
+        res[POWER] = tested(lambda eta_, k_, a=res['alpha']: eta_ / k_ ** a)
         out[I] = res
     return out
 
@@ -161,7 +178,7 @@ def main(argv=None):
     for I, r in res.items():
         print(f"I = {I:g}: {len(r['points'])} points; best alpha (eta / kappa^alpha) = {r['alpha']:.2f} "
               f"(roughness {r['alpha_roughness']:.2f})")
-        for name in CANDIDATES:
+        for name in [*CANDIDATES, POWER]:
             zs = ', '.join(f"{q['a']['eta']:g}/{q['a']['kappa']:g} vs {q['b']['eta']:g}/{q['b']['kappa']:g}: z = {q['z']:+.1f}"
                            for q in r[name]['pairs'])
             print(f"  {name:7s} roughness {r[name]['roughness']:7.2f}  {verdict(name, r):10s} {zs}")

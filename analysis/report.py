@@ -139,7 +139,7 @@ def incline_section(incline):
 def collapse_section(runs):
     """Which combination of eta and kappa mu* depends on (analysis.collapse): per I, each candidate's
     roughness (1: collapses within the errors) and its falsification pairs."""
-    from analysis.collapse import CANDIDATES, analyse, verdict
+    from analysis.collapse import CANDIDATES, POWER, analyse, verdict
     res = analyse(runs)
     if not res:
         return []
@@ -147,15 +147,18 @@ def collapse_section(runs):
              'Candidates: η alone; the range of the attraction 4 Nc/kn = 4 η d/κ; the adhesion energy 8 Nc²/(3 kn) = '
              '8 η² P d²/(3 κ); η/κ^α with α fitted. Roughness: each point against the line through its neighbours in '
              'the candidate, mean square in combined errors (~1: one curve). Falsification pairs: the same candidate '
-             'value within 15 %, η differing by 3× or more; z = Δμ*/error.', '',
-             '| I | points | best α | ' + ' | '.join(f'{n}: roughness, verdict, pairs (z)' for n in CANDIDATES) + ' |',
-             '|---|---|---|' + '---|' * len(CANDIDATES)]
+             'value within 15 %, η differing by 3× or more; z = Δμ*/error, less what the difference of their candidate '
+             'values accounts for along the points\' mean slope in its logarithm. The fitted power goes through the same test '
+             'at its best α (a pair it fails is the stronger evidence, α being fitted to the same points).', '',
+             '| I | points | best α | ' + ' | '.join(f'{n}: roughness, verdict, pairs (z)' for n in CANDIDATES)
+             + ' | η/κ^α at the best α: verdict, pairs (z) |',
+             '|---|---|---|' + '---|' * (len(CANDIDATES) + 1)]
     for I, r in res.items():
         cells = []
-        for n in CANDIDATES:
+        for n in [*CANDIDATES, POWER]:
             z = ', '.join(f"{q['a']['eta']:g}/{q['a']['kappa']:g}–{q['b']['eta']:g}/{q['b']['kappa']:g}: {q['z']:+.1f}"
                           for q in r[n]['pairs'])
-            cells.append(f"{r[n]['roughness']:.1f}, {verdict(n, r)}{', ' + z if z else ''}")
+            cells.append(('' if n == POWER else f"{r[n]['roughness']:.1f}, ") + f"{verdict(n, r)}{', ' + z if z else ''}")
         lines.append(f"| {I:g} | {len(r['points'])} | {r['alpha']:.2f} (roughness {r['alpha_roughness']:.1f}) | "
                      + ' | '.join(cells) + ' |')
     return lines + ['']

@@ -44,3 +44,17 @@ def test_the_exponent_for_the_incline_comes_from_the_i_with_enough_points_only()
     assert 0.2 in analyse(at_02)
     assert abs(collapse_alpha(at_01 + at_02) - 0.5) < 0.15
     assert collapse_alpha(at_02) is None and collapse_alpha(at_02, min_points=3) is not None
+
+
+def test_the_fitted_power_is_put_to_the_pair_test_and_fails_where_mu_is_no_function_of_one_power():
+    from analysis.collapse import POWER
+    rng = np.random.default_rng(5)
+    res = analyse(synthetic(0.5, rng))[0.1]  # a function of eta / kappa^0.5: the fitted power passes its pairs
+    assert res[POWER]['pairs'] and verdict(POWER, res) == 'collapses'
+    # a rise with eta on top of a function of eta / kappa^0.5 (as eta = 70 sits above the collapse of eta <= 50): the
+    # fitted power absorbs part of it (alpha 0.35) and a pair with the same eta / kappa^alpha, eta 3x apart, tells
+    runs = synthetic(0.5, rng)
+    for r in runs:
+        r['mu_star']['mean'] += 0.004 * r['params']['eta']
+    res = analyse(runs)[0.1]
+    assert abs(res['alpha'] - 0.5) > 0.1 and verdict(POWER, res) == 'fails', res[POWER]
