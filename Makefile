@@ -134,8 +134,8 @@ bench-instructions: plugin $(BENCH_CELLS)/cell_n$(BENCH_N).json
 # made once (40 time units) and kept with the cells
 INCLINE_STATE := $(BENCH_CELLS)/incline_Bo50_theta25_H30_L40/state.yade.gz
 $(INCLINE_STATE): | plugin
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py theta=25 Bo=50 H=30 L=40 kappa=1e4 duration=40 transient=0 \
-	  state_every=0 out=$(dir $@) 2>&1 | tail -n 1
+	set -o pipefail; OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py theta=25 Bo=50 H=30 L=40 kappa=1e4 duration=40 \
+	  transient=0 state_every=0 out=$(dir $@) 2>&1 | tail -n 1
 bench-incline: plugin $(INCLINE_STATE)
 	@for rep in 1 2 3; do OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/incline_throughput.py 2>/dev/null | grep RESULT; done
 
