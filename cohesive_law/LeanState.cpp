@@ -461,8 +461,10 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 		}
 	}
 	// Only the displacements relative to one another count (a drift of them all moves no pair): the boxes hold while one
-	// shift c brings every body's u within its margin, |u - c| < margin on each axis, i.e. max(u - margin) < min(u + margin)
-	if (affine) maxDisplacementFlag = (box.known && (lowest.array() < highest.array()).all()) ? Real(0.5) : Real(2); // NaN: run it
+	// shift c brings every body's u within its margin, |u - c| <= margin on each axis, i.e. max(u - margin) <= min(u +
+	// margin). Not strictly: a fixed body, whose box has no sweep, pins c to 0 and leaves the others their own margins
+	// (a contact needs h > 0, so boxes that would just touch are never needed)
+	if (affine) maxDisplacementFlag = (box.known && (lowest.array() <= highest.array()).all()) ? Real(0.5) : Real(2); // NaN: run it
 	newton.maxVelocitySq = math::max(newton.maxVelocitySq, maxDisplacementFlag);
 	if (periodic) {
 		newton.prevCellSize = cell.getSize();

@@ -18,3 +18,14 @@ def test_every_overlapping_pair_of_disks_has_an_interaction_at_every_step_of_a_f
     # and missed 40 295 pairs; judging each body apart, without the common drift, ran it about twice as often)
     assert r['collider_runs'] < 0.04 * r['steps']
 
+
+
+def test_every_overlapping_pair_has_an_interaction_in_a_gravity_flow_on_fixed_disks_in_an_affine_cell(scene):
+    # a cell with homoDeform = 1 that does not deform, its bottom row fixed (boxes without sweep), the rest flowing
+    # down a 30 deg slope under g = 2: the fixed disks pin the common shift to zero. With a strict test of the shift
+    # they ran the collider on 2978 of the 2999 steps; now it runs on 187, and no pair is missed
+    r = scene('collider_keeps_contacts.py', {'case': 'gravity', 'steps': 3000})
+    print(r)
+    assert r['steps'] >= 2999 and r['pairs'] > 100 * r['steps'] and r['vmax'] > 2
+    assert r['missed'] == 0
+    assert r['collider_runs'] < 0.15 * r['steps']
