@@ -355,9 +355,6 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	const DiskNewtonIntegrator::BoxTest box = affine ? newton.boxTest(cell, dt, firstBoxIter == scene->iter)
 	                                                 : DiskNewtonIntegrator::BoxTest { true, Matrix3r::Identity(), Matrix3r::Identity(), 0 };
 	const bool pending    = loadsIter == scene->iter && !loadsInForces && loads.size() == disks.size(); // loads not in forces
-	// the container holds zeros (LeanStep may even have left its reset to the next write-back): it is not read, and the
-	// forces are this step's loads, or none
-	const bool loadsOnly  = noForces;
 	// the boxes' test in scalars (Eigen's 3x3 products were a third of the integrator, not inlined): u = U (p - A ref)
 	const Matrix3r& A = box.A;
 	const Matrix3r& U = box.U;
@@ -381,15 +378,16 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 		if (!fixed) {
 			if (m.blockedDOFs != disk)
 				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(id) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
-			Real fx, fy, tz;
-			if (loadsOnly && pending) { // 0 + load, as below
-				const Load& l = loads[id];
-				fx            = l.fx;
-				fy            = l.fy;
-				tz            = l.torque;
-			} else if (loadsOnly)
-				fx = fy = tz = 0;
-			else {
+			Real fx = 0, fy = 0, tz = 0;
+			if (noForces) { // the container holds zeros (LeanStep may have left its reset to the next write-back): not
+				        // read; the forces are this step's loads (0 + load, as below), or none
+				if (pending) {
+					const Load& l = loads[id];
+					fx            = l.fx;
+					fy            = l.fy;
+					tz            = l.torque;
+				}
+			} else {
 				Vector3r f = forces.getForce(id), t = forces.getTorque(id);
 				if (pending) { // as if added to the forces: the same sums
 					const Load& l = loads[id];
