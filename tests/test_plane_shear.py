@@ -122,9 +122,10 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
             'checkpoint_strain=0.5', 'state_every=0', f'out={out}']
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.time() + 300
-    # wait for a checkpoint past strain 1, then kill the run mid-way
+    # wait for a checkpoint past strain 1, then kill the run mid-way (the checkpoint appends the series first and
+    # saves the state after: waiting for the series alone, a loaded host once killed the run between the two)
     while time.time() < deadline:
-        if (out / 'timeseries.csv').exists():
+        if (out / 'timeseries.csv').exists() and (out / 'state.yade.gz').exists():
             data = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
             if data.size > 1 and data['strain'][-1] >= 1.0:
                 break
