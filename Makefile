@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-incline bench-instructions stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-incline bench-instructions bench-order stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -28,6 +28,7 @@ help:
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make bench-incline the incline's step (gravity, fixed base, layer stresses): flowing-disk-steps/s, 3 repeats"
+	@echo "make bench-order  what sorting the interactions into spatial order is worth in a long run (n = 4000, aged 20 strain units)"
 	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
@@ -138,6 +139,11 @@ $(INCLINE_STATE): | plugin
 	  transient=0 state_every=0 out=$(dir $@) 2>&1 | tail -n 1
 bench-incline: plugin $(INCLINE_STATE)
 	@for rep in 1 2 3; do OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/incline_throughput.py 2>/dev/null | grep RESULT; done
+
+# what SpatiallyOrderedCollider's sort is worth in a long run: the cell aged 20 strain units without it (made once, kept
+# with the cells), then runs from there with and without it, interleaved (results/throughput_contact_order.md)
+bench-order: plugin $(BENCH_CELLS)/cell_n4000.json
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/contact_order.py 4000 20 8 10000 500 2>/dev/null | grep -v '^Welcome\|^Using\|^Running'
 
 # disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
 bench-n: plugin

@@ -5,7 +5,7 @@
 #
 # It runs bench/shear_throughput.py (bench/incline_throughput.py) twice under callgrind, with STEPS and 2 STEPS measured steps after the same warm-up,
 # and takes the difference, so the set-up (Python, the cell) cancels; the functions are counted inclusively.
-# Usage: python3 bench/step_instructions.py [--scene shear|incline] [--n 1000] [--steps 200] [--warm 200] [--tree .] [--cache-sim]
+# Usage: python3 bench/step_instructions.py [--scene shear|incline|aged-sorted|aged-unsorted] [--n 1000] [--steps 200] [--warm 200] [--tree .] [--cache-sim]
 # (the incline's n is its state's: the flowing disks, per which it counts)
 import argparse
 import re
@@ -27,8 +27,12 @@ PARTS = {  # what is reported: a label and a pattern of callgrind_annotate's fun
 def count(tree, scene, n, steps, warm, cache_sim, ll, work):
     """Inclusive event counts per part, and the disks counted, for one run of `steps` measured steps."""
     out = Path(work) / f'cg.{steps}.%p'
-    bench = ([f'{tree}/bench/shear_throughput.py', str(n), str(steps), 'lean', '0.1', str(warm)] if scene == 'shear'
-             else [f'{tree}/bench/incline_throughput.py', str(steps), str(warm)])
+    if scene == 'shear':
+        bench = [f'{tree}/bench/shear_throughput.py', str(n), str(steps), 'lean', '0.1', str(warm)]
+    elif scene == 'incline':
+        bench = [f'{tree}/bench/incline_throughput.py', str(steps), str(warm)]
+    else:  # 'aged-sorted', 'aged-unsorted': the shear cell aged 3 strain units, sorted once or not (bench/contact_order.py)
+        bench = [f'{tree}/bench/contact_order.py', str(n), '3', '--once', scene.split('-')[1], str(steps), str(warm)]
     cmd = ['valgrind', '--tool=callgrind', '--trace-children=yes', f'--callgrind-out-file={out}',
            "--toggle-collect=yade::LeanStep::action()", *(['--cache-sim=yes'] if cache_sim else []), *([f'--LL={ll}'] if ll else []),
            f'{tree}/bin/yade', '-j', '1', '-n', '-x', *bench]
@@ -60,7 +64,9 @@ def count(tree, scene, n, steps, warm, cache_sim, ll, work):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument('--scene', choices=('shear', 'incline'), default='shear')
+    ap.add_argument('--scene', choices=('shear', 'incline', 'aged-sorted', 'aged-unsorted'), default='shear',
+                    help='aged-*: the shear cell after 3 more strain units without sorting its interactions, then sorted '
+                         'once (SpatiallyOrderedCollider) or not (bench/contact_order.py, which makes the aged state once)')
     ap.add_argument('--n', type=int, default=1000, help='disks of the shear cell (the incline: its state\'s)')
     ap.add_argument('--steps', type=int, default=200, help='measured steps of the first run (the second runs twice as many)')
     ap.add_argument('--warm', type=int, default=200, help='steps before the measured ones, in both runs')

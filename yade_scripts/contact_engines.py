@@ -15,7 +15,7 @@ from yade import O
 from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
-                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PlaneShearController)
+                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PlaneShearController, SpatiallyOrderedCollider)
 
 
 def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress=False):
@@ -27,11 +27,15 @@ def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress
                            [Law2_ScGeom_CohesiveTensilePhys_Basic(extrapolateRate=extrapolate_rate)], label=label)
 
 
-def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False):
-    """ForceResetter, collider, contact loop, any extra engines (before integration), Newton without damping."""
+def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False, sort_period=1000):
+    """ForceResetter, collider, contact loop, any extra engines (before integration), Newton without damping.
+    sort_period: steps between two sorts of the interactions into spatial order (SpatiallyOrderedCollider; 0: never),
+    which keeps a long run's contact loop reading neighbouring disks one after the other."""
+    if isinstance(sort_period, bool) or not isinstance(sort_period, int) or sort_period < 0:
+        raise ValueError(f'sort_period = {sort_period!r} is out of range: must be an integer >= 0 (0: never sort)')
     newton = DiskNewtonIntegrator if lean else NewtonIntegrator
     return [ForceResetter(),
-            InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, label='collider'),
+            SpatiallyOrderedCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, sortPeriod=sort_period, label='collider'),
             contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
             newton(damping=0, gravity=Vector3(*gravity), label='newton')]

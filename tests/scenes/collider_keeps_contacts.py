@@ -5,7 +5,7 @@
 # the collider runs (a box holds while a body's displacement relative to the cell's affine motion stays within its
 # sweep, less the strain since the boxes were made) must survive. case='gravity': a cell that does not deform, a fixed
 # bottom row and a strong gravity down a slope, where the rule is the same with no affine motion. Prints RESULT with the pairs checked, the missed
-# ones, the collider's runs and the flips.
+# ones, the collider's runs, its sorts of the interactions (sort_period) and the flips.
 import json
 import math
 import random
@@ -60,13 +60,17 @@ if p.get('case') == 'gravity':  # a cell that does not deform, its bottom row fi
             b.state.blockedDOFs = 'xyzXYZ'
         else:
             b.state.vel = Vector3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0)
-    engines = cohesive_engines(gravity=(G * math.sin(math.radians(30)), -G * math.cos(math.radians(30)), 0))
+    engines = cohesive_engines(gravity=(G * math.sin(math.radians(30)), -G * math.cos(math.radians(30)), 0),
+                               sort_period=p.get('sort_period', 1000))
 else:
     O.cell.flipFlippable = True
     for b in O.bodies:
         b.state.vel = Vector3(shear_rate * b.state.pos[1] + rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0)
-    engines = cohesive_engines(extra=[PlaneShearController(pressure=1.0, gp=100.0, shearRate=shear_rate)])
+    engines = cohesive_engines(extra=[PlaneShearController(pressure=1.0, gp=100.0, shearRate=shear_rate)],
+                               sort_period=p.get('sort_period', 1000))
 at = next(k for k, e in enumerate(engines) if isinstance(e, InsertionSortCollider)) + 1
+if 'sort_period' in p:  # sorted although the container is small
+    engines[at - 1].minInteractions = 0
 set_engines(engines[:at] + [PyRunner(iterPeriod=1, command='check()')] + engines[at:], own_arrays=own_arrays)
 O.dt = collision_time(KN, 0.1, 0.32) / 50
 if p.get('case') != 'gravity':
@@ -77,6 +81,6 @@ O.run(steps, True)
 collider = next(e for e in scene_engines() if isinstance(e, InsertionSortCollider))
 tilts = found.pop('tilts')
 flips = sum(1 for a, b in zip(tilts, tilts[1:]) if abs(b - a) > 0.25 * O.cell.hSize[0, 0])
-print('RESULT ' + json.dumps({**found, 'collider_runs': collider.execCount, 'flips': flips,
+print('RESULT ' + json.dumps({**found, 'collider_runs': collider.execCount, 'flips': flips, 'sorts': collider.sorts,
                               'vmax': max(b.state.vel.norm() for b in O.bodies),
                               'height_range': [min(O.cell.hSize[1, 1], side * spacing), max(O.cell.hSize[1, 1], side * spacing)]}))

@@ -15,7 +15,7 @@ import sys
 
 from yade import O
 from yade.minieigenHP import Matrix3, Vector3
-from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController
+from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController, SpatiallyOrderedCollider
 
 from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk, staggered_lattice
@@ -53,7 +53,10 @@ def build(lean, own_arrays=True):
             b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
             b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
     convert = p.get('convert', False)
-    set_engines(cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert), own_arrays=own_arrays)
+    set_engines(cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert, sort_period=p.get('sort_period', 1000)),
+                own_arrays=own_arrays)
+    if 'sort_period' in p:  # sorted although the container is small
+        next(e for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)).minInteractions = 0
     O.dt = collision_time(KN, 0.1, 0.32) / 50
     if case.startswith('shear'):
         O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
@@ -83,7 +86,8 @@ def build(lean, own_arrays=True):
     layers = next((e for e in scene_engines() if isinstance(e, LayerStressIntegrator)), None)
     layer_sums = list(layers.sxxIntegral) + list(layers.syyIntegral) + list(layers.sxyIntegral) if layers else [0.0]
     return layer_sums, ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
-            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0])
+            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
+            next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
 
 
 # compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
@@ -96,4 +100,5 @@ print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax'
                               'dstress': (stock[1] - lean[1]).maxAbsCoeff(), 'stress_yy': stock[1][1, 1],
                               'contacts': [stock[2], lean[2]],
                               'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
-                              'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]]}))
+                              'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]],
+                              'sorts': [stock[5], lean[5]]}))
