@@ -6,6 +6,7 @@ the incline results, the figures and the compute time.
 import argparse
 import json
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -164,6 +165,47 @@ def collapse_section(runs):
     return lines + ['']
 
 
+# the grids issue 15 asks for: the paper's at kappa = 1e4, and its subset at 1e5
+GRIDS = {1e4: ((0, 10, 30, 50, 70), (0.01, 0.025, 0.05, 0.1, 0.2, 0.3)),
+         1e5: ((10, 30, 50, 70), (0.025, 0.1, 0.2))}
+RUN_DIR = re.compile(r'k([0-9.e+]+)/I([0-9.e-]+)_eta([0-9.e+]+)$')
+
+
+def grid_section(rows, failed, grids=GRIDS):
+    """Every point of the grids: mu* (b: banded, s: not steady), failed, or not run; so that none is dropped silently.
+    rows: points_table rows; failed: the failed.json paths of runs that were not finished since."""
+    done = {(r['kappa'], r['eta'], r['I']): r for r in rows}
+    blown = set()
+    for path in failed:
+        m = RUN_DIR.search(str(Path(path).parent))
+        if m:
+            blown.add((float(m.group(1)), float(m.group(3)), float(m.group(2))))
+    lines = ['## The grids, point by point', '',
+             'μ* of every point the campaign must cover (b: banded, left out of the law; s: not steady; failed: see '
+             'Failed runs; –: not run yet).', '']
+    missing = []
+    for kap, (etas, Is) in grids.items():
+        lines += [f'κ = {kap:g}:', '', '| η | ' + ' | '.join(f'I = {I:g}' for I in Is) + ' |', '|---|' + '---|' * len(Is)]
+        for eta in etas:
+            cells = []
+            for I in Is:
+                key = (kap, float(eta), I)
+                r = done.get(key)
+                if r is not None:
+                    flags = ('' if r['homogeneous'] else ' b') + ('' if r['steady'] else ' s')
+                    cells.append(f"{r['mu']:.3f}{flags}")
+                elif key in blown:
+                    cells.append('failed')
+                else:
+                    cells.append('–')
+                    missing.append(f'κ = {kap:g}, η = {eta:g}, I = {I:g}')
+            lines.append(f'| {eta:g} | ' + ' | '.join(cells) + ' |')
+        lines.append('')
+    total = sum(len(e) * len(i) for e, i in grids.values())
+    lines.append(f'{total - len(missing)} of {total} points run' + (f'; not yet: {"; ".join(missing)}.' if missing else '.'))
+    return lines + ['']
+
+
 def failed_markers(roots):
     """failed.json of every run under the roots that blew up and was not finished since."""
     return sorted(p for r in roots if Path(r).exists() for p in Path(r).rglob('failed.json')
@@ -260,7 +302,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
              f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
              f'{incline_cpu / 3600:.2f} for {len(incline)} incline runs (details under Cost).', '']
     roots = [shear_dir, *incline_dirs]
-    lines += (shear_lines + [''] + collapse_section(runs) + incline_lines + [''] + failed_section(roots)
+    grid_lines = grid_section(points_table(runs), failed_markers([shear_dir])) if runs else []
+    lines += (shear_lines + [''] + grid_lines + collapse_section(runs) + incline_lines + [''] + failed_section(roots)
               + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():

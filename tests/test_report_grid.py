@@ -1,0 +1,21 @@
+"""The report's grid table (analysis.report.grid_section): every point the campaign must cover is shown, with its
+μ* and flags, as failed, or as not run, so that no point of the grid is dropped silently (issue 15)."""
+from analysis.report import grid_section
+
+
+def test_grid_shows_each_point_as_run_banded_failed_or_not_run():
+    rows = [{'kappa': 1e4, 'eta': 0.0, 'I': 0.1, 'mu': 0.3957, 'homogeneous': 1, 'steady': 1},
+            {'kappa': 1e4, 'eta': 50.0, 'I': 0.05, 'mu': 1.9445, 'homogeneous': 0, 'steady': 1},
+            {'kappa': 1e5, 'eta': 50.0, 'I': 0.05, 'mu': 1.0, 'homogeneous': 1, 'steady': 1}]  # another stiffness
+    failed = ['/runs/shear/k1e4/I0.2_eta50/failed.json']
+    lines = grid_section(rows, failed, {1e4: ((0, 50), (0.05, 0.1, 0.2))})
+    assert '| 0 | – | 0.396 | – |' in lines
+    assert '| 50 | 1.944 b | – | failed |' in lines
+    assert lines[-2] == ('3 of 6 points run; not yet: κ = 10000, η = 0, I = 0.05; κ = 10000, η = 0, I = 0.2; '
+                         'κ = 10000, η = 50, I = 0.1.')
+
+
+def test_a_finished_grid_says_so_and_marks_an_unsteady_point():
+    rows = [{'kappa': 1e5, 'eta': 10.0, 'I': 0.025, 'mu': 0.41, 'homogeneous': 1, 'steady': 0}]
+    lines = grid_section(rows, [], {1e5: ((10,), (0.025,))})
+    assert '| 10 | 0.410 s |' in lines and lines[-2] == '1 of 1 points run.'
