@@ -35,7 +35,8 @@ aged = CELLS / f'cell_n{n}_aged{strain:g}.yade.gz'
 if not aged.exists():
     cell = load_cell(n)
     shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], sort_period=0)
-    O.run(int(strain / SHEAR_RATE / O.dt), True)
+    if strain > 0:  # 0: the fresh cell, as the throughput benchmarks start
+        O.run(int(strain / SHEAR_RATE / O.dt), True)
     tmp = aged.with_name(aged.name + '.tmp.yade.gz')
     O.save(str(tmp))
     tmp.rename(aged)
