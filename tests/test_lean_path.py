@@ -27,6 +27,7 @@ def test_lean_path_follows_stock_engines_step_by_step(scene, case, convert):
     assert r['dpos'] < 1e-8
     assert r['dvel'] < 1e-7 * r['vmax']
     assert r['dspin'] < 1e-6
+    assert r['dori'] < 1e-8 and r['tilted'] >= 10  # orientations too, of disks turned about z and of disks tilted off it
     assert r['height'][0] == pytest.approx(r['height'][1], rel=1e-10)
     if case == 'shear':  # the controller's stress, summed by the contact loop on the lean path
         assert r['dstress'] < 1e-8 * r['stress_yy']

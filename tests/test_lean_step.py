@@ -62,7 +62,7 @@ def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
     a = scene('lean_vs_stock.py', {'case': case, 'pullOff': 5 if case == 'shear_flip' else 10, 'sort_period': 97,
                                    'steps': 2400 if case == 'shear_flip' else 1000, 'forces': case == 'incline', 'compare': 'flat'})
     print(a)
-    assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0 and a['dstress'] == 0
+    assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0 and a['dstress'] == 0 and a['dori'] == 0
     assert a['contacts'][0] == a['contacts'][1] > 100
     assert a['sorts'][0] == a['sorts'][1] >= 3
     if case == 'incline':  # the layer stress integrals, from the arrays inside the LeanStep

@@ -14,7 +14,7 @@ import random
 import sys
 
 from yade import O
-from yade.minieigenHP import Matrix3, Vector3
+from yade.minieigenHP import Matrix3, Quaternion, Vector3
 from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController, SpatiallyOrderedCollider
 
 from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
@@ -52,6 +52,9 @@ def build(lean, own_arrays=True):
         if b.dynamic:
             b.state.vel = Vector3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0)
             b.state.angVel = Vector3(0, 0, rng.uniform(-0.1, 0.1))
+    for b in list(O.bodies)[::17]:  # some disks tilted about x: their orientation turns about z off the plane's axes
+        if b.dynamic:
+            b.state.ori = Quaternion(Vector3(1, 0, 0), 0.3)
     convert = p.get('convert', False)
     set_engines(cohesive_engines(gravity=gravity, extra=extra, lean=lean and not convert, sort_period=p.get('sort_period', 1000)),
                 own_arrays=own_arrays)
@@ -85,7 +88,7 @@ def build(lean, own_arrays=True):
     stress = scene_engines()[3].stress if case.startswith('shear') else Matrix3.Zero
     layers = next((e for e in scene_engines() if isinstance(e, LayerStressIntegrator)), None)
     layer_sums = list(layers.sxxIntegral) + list(layers.syyIntegral) + list(layers.sxyIntegral) if layers else [0.0]
-    return layer_sums, ([(b.state.pos, b.state.vel, b.state.angVel) for b in O.bodies], stress,
+    return layer_sums, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
             sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
             next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
 
@@ -96,7 +99,17 @@ dpos = max((a[0] - b[0]).norm() for a, b in zip(stock[0], lean[0]))
 dvel = max((a[1] - b[1]).norm() for a, b in zip(stock[0], lean[0]))
 dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))
 vmax = max(a[1].norm() for a in stock[0])
-print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax': vmax,
+
+
+def turn(a, b):
+    """The angle of the rotation from orientation a to b."""
+    angle = (a.conjugate() * b).toAxisAngle()[1] % (2 * math.pi)
+    return min(angle, 2 * math.pi - angle)
+
+
+dori = max(turn(a[3], b[3]) for a, b in zip(stock[0], lean[0]))
+tilted = sum(1 for a in lean[0] if abs(a[3].toRotationMatrix()[2, 2]) < 0.99)
+print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax': vmax, 'dori': dori, 'tilted': tilted,
                               'dstress': (stock[1] - lean[1]).maxAbsCoeff(), 'stress_yy': stock[1][1, 1],
                               'contacts': [stock[2], lean[2]],
                               'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
