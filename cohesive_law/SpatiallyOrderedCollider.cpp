@@ -33,14 +33,14 @@ void SpatiallyOrderedCollider::sortInteractions()
 	checkParameters();
 	InteractionContainer&                container = *scene->interactions;
 	const std::vector<shared_ptr<Body>>& bodies    = scene->bodies->body;
-	lastSortIter                                   = scene->iter;
-	sorts++;
+	lastSortIter                                   = scene->iter; // tried now, sorted or not
 	Real strip = stripHeight;
 	if (strip == 0) {
 		for (const auto& b : bodies)
 			if (b && b->bound) strip = math::max(strip, b->bound->max[1] - b->bound->min[1]);
 		if (strip == 0) return; // no boxes: nothing to order by
 	}
+	sorts++;
 	// the first body's position, wrapped into the cell and unsheared (a sheared cell's strips are its rows)
 	const bool periodic = scene->isPeriodic;
 	struct Key {
