@@ -92,8 +92,14 @@ def atomic_save_state(path):
     O.save(str(tmp))
     with open(tmp, 'rb') as f:
         os.fsync(f.fileno())
-    if path.exists():
-        os.replace(path, previous_state(path))
+    if path.exists():  # the old state gets its second name first, so that `path` names a complete state at every moment
+        prev = previous_state(path)
+        linked = prev.with_name(prev.name + '.tmp')
+        try:
+            os.link(path, linked)
+            os.replace(linked, prev)
+        except OSError:  # no hard links here: a moment without `path` (a resume falls back to the previous state)
+            os.replace(path, prev)
     os.replace(tmp, path)
 
 

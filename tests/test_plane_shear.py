@@ -123,7 +123,8 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.time() + 300
     # wait for a checkpoint past strain 1, then kill the run mid-way (the checkpoint appends the series first and
-    # saves the state after: waiting for the series alone, a loaded host once killed the run between the two)
+    # saves the state after: waiting for the series alone, a loaded host once killed the run between the two; and
+    # the state's replacement once left no state.yade.gz for a moment, until atomic_save_state linked the old one)
     while time.time() < deadline:
         if (out / 'timeseries.csv').exists() and (out / 'state.yade.gz').exists():
             data = np.genfromtxt(out / 'timeseries.csv', delimiter=',', names=True)
