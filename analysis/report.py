@@ -6,14 +6,13 @@ the incline results, the figures and the compute time.
 import argparse
 import json
 import os
-import re
 from pathlib import Path
 
 import numpy as np
 
 from analysis.figures import load_incline
 from common.incline_profiles import stopped_at
-from analysis.law import combine_replicas, law_table, load_runs, point_row, points_table, provenance_check
+from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check
 from common.run_io import atomic_write_text
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
@@ -168,18 +167,16 @@ def collapse_section(runs):
 # the grids issue 15 asks for: the paper's at kappa = 1e4, and its subset at 1e5
 GRIDS = {1e4: ((0, 10, 30, 50, 70), (0.01, 0.025, 0.05, 0.1, 0.2, 0.3)),
          1e5: ((10, 30, 50, 70), (0.025, 0.1, 0.2))}
-RUN_DIR = re.compile(r'k([0-9.e+]+)/I([0-9.e-]+)_eta([0-9.e+]+)$')
-
 
 def grid_section(rows, failed, grids=GRIDS):
     """Every point of the grids: mu* (b: banded, s: not steady), failed, or not run; so that none is dropped silently.
-    rows: points_table rows; failed: the failed.json paths of runs that were not finished since."""
+    rows: points_table rows; failed: the failed.json paths of runs that were not finished since (their point from the
+    params.json beside each)."""
     done = {(r['kappa'], r['eta'], r['I']): r for r in rows}
     blown = set()
     for path in failed:
-        m = RUN_DIR.search(str(Path(path).parent))
-        if m:
-            blown.add((float(m.group(1)), float(m.group(3)), float(m.group(2))))
+        run = {'params': json.loads((Path(path).parent / 'params.json').read_text())}
+        blown.add((kappa(run), float(run['params']['eta']), float(run['params']['I'])))
     lines = ['## The grids, point by point', '',
              'μ* of every point the campaign must cover (b: banded, left out of the law; s: not steady; failed: see '
              'Failed runs; –: not run yet).', '']

@@ -1,13 +1,24 @@
 """The report's grid table (analysis.report.grid_section): every point the campaign must cover is shown, with its
 μ* and flags, as failed, or as not run, so that no point of the grid is dropped silently (issue 15)."""
+import json
+
 from analysis.report import grid_section
 
 
-def test_grid_shows_each_point_as_run_banded_failed_or_not_run():
+def failed_run(root, kappa, eta, I):
+    """A failed run's marker, its point in the params.json beside it, as a scene leaves them."""
+    run = root / f'k{kappa:g}' / f'I{I:g}_eta{eta:g}'
+    run.mkdir(parents=True)
+    (run / 'params.json').write_text(json.dumps({'kappa': kappa, 'eta': eta, 'I': I}))
+    (run / 'failed.json').write_text(json.dumps({'cause': 'overlap'}))
+    return run / 'failed.json'
+
+
+def test_grid_shows_each_point_as_run_banded_failed_or_not_run(tmp_path):
     rows = [{'kappa': 1e4, 'eta': 0.0, 'I': 0.1, 'mu': 0.3957, 'homogeneous': 1, 'steady': 1},
             {'kappa': 1e4, 'eta': 50.0, 'I': 0.05, 'mu': 1.9445, 'homogeneous': 0, 'steady': 1},
             {'kappa': 1e5, 'eta': 50.0, 'I': 0.05, 'mu': 1.0, 'homogeneous': 1, 'steady': 1}]  # another stiffness
-    failed = ['/runs/shear/k1e4/I0.2_eta50/failed.json']
+    failed = [failed_run(tmp_path, 1e4, 50.0, 0.2)]
     lines = grid_section(rows, failed, {1e4: ((0, 50), (0.05, 0.1, 0.2))})
     assert '| 0 | – | 0.396 | – |' in lines
     assert '| 50 | 1.944 b | – | failed |' in lines
