@@ -96,6 +96,7 @@ def atomic_save_state(path):
         prev = previous_state(path)
         linked = prev.with_name(prev.name + '.tmp')
         try:
+            linked.unlink(missing_ok=True)  # left by a run killed here before
             os.link(path, linked)
             os.replace(linked, prev)
         except OSError:  # no hard links here: a moment without `path` (a resume falls back to the previous state)
