@@ -3,8 +3,11 @@ before the last, or stops with one line naming the file and what to do; never a 
 state. Each case damages a copy of one small unfinished run."""
 import gzip
 import json
+import os
 import shutil
+import signal
 import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -108,3 +111,27 @@ def test_a_damaged_params_file_is_refused(copy):
     (copy / 'params.json').write_text('{"I": 0.2, ')
     proc = shear(copy, 2)
     assert proc.returncode == 2 and 'params.json is damaged' in error_line(proc)
+
+
+def test_second_process_on_a_running_directory_stops_naming_the_holder_and_a_killed_holder_leaves_no_lock(tmp_path):
+    out = tmp_path / 'run'
+    args = [f'{k}={v}' for k, v in {**RUN, 'strain': 50}.items()] + [f'out={out}']
+    first = subprocess.Popen([str(YADE), '-n', '-x', str(SCENE), *args], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 300
+        while time.time() < deadline and not (out / 'timeseries.csv').exists():  # it holds the lock, and runs
+            time.sleep(0.1)
+        before = (out / 'timeseries.csv').read_bytes()
+        second = shear(out, 50)
+        assert second.returncode == 2, second.stdout[-2000:] + second.stderr[-2000:]
+        assert f'is being run by pid {first.pid}' in error_line(second), error_line(second)
+        assert first.poll() is None  # the first run goes on, its files untouched by the second
+        assert (out / 'timeseries.csv').read_bytes().startswith(before)
+    finally:
+        os.killpg(first.pid, signal.SIGKILL)
+        first.wait()
+    reached = series(out)['strain'][-1]
+    third = shear(out, round(reached + 0.5, 2))  # SIGKILL drops the lock: the same command continues the run
+    assert 'is being run by' not in third.stderr, third.stderr[-2000:]
+    assert third.returncode == 0 and (out / 'summary.json').exists(), third.stdout[-2000:] + third.stderr[-2000:]

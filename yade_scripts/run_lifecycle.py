@@ -2,12 +2,15 @@
 unfinished one (checked to be the same run, from a state that loads and that the saved records reach, else
 the state before it), checkpoints (series appended and flushed; every `state_every` seconds the state and
 the scene's own progress, atomically, each keeping the one before), a blow-up turned into failed.json, and
-the summary written last. A directory with summary.json is a finished run and is left alone.
+the summary written last. A directory with summary.json is a finished run and is left alone. A run holds
+its directory's lock (.lock) while it lives, so that a second process on the same directory (two campaigns
+on one results tree, a job started twice) stops with one line instead of writing the same files.
 
     run = RunDir(out, p, 'plane shear', kind_key='I', may_differ=RESUME_MAY_DIFFER)
     if run.finished: exit;  run.resume(load, reaches) or build a new scene, run.started()
     run.checkpoint({'timeseries.csv': rows}, progress=..., force_state=...);  run.run(steps);  run.finish(summary)
 """
+import fcntl
 import json
 import os
 import pickle
@@ -18,7 +21,7 @@ from common.run_io import CsvLog, atomic_save_state, atomic_write_json, previous
 from run_failure import guarded_run
 from scene_params import BadInput, refuse
 
-STATE, PROGRESS = 'state.yade.gz', 'progress.pkl'
+STATE, PROGRESS, LOCK = 'state.yade.gz', 'progress.pkl', '.lock'
 
 
 def check_same_run(out, p, scene, may_differ, kind_key):
@@ -48,6 +51,7 @@ class RunDir:
     def __init__(self, out, p, scene, kind_key, may_differ, state_every=60.0):
         self.out, self.p, self.scene, self.state_every = Path(out), p, scene, state_every
         self.out.mkdir(parents=True, exist_ok=True)
+        self.lock = hold_lock(self.out, scene)
         self.state, self.progress_file = self.out / STATE, self.out / PROGRESS
         if (self.out / 'params.json').exists() or self.state.exists():  # another run's directory?
             try:
@@ -132,6 +136,23 @@ class RunDir:
         from yade import O
         atomic_write_json(self.out / 'cost.json', {'cpu_s': self.cpu_total(), 'steps': O.iter})
         atomic_write_json(self.out / 'summary.json', summary)
+
+
+def hold_lock(out, scene):
+    """The directory's lock, held until the process ends (the kernel drops it then, even on SIGKILL, so a
+    killed run never leaves a stale lock). Refuses the run when another process holds it."""
+    f = open(out / LOCK, 'a+')
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.seek(0)
+        holder = f.read().strip() or 'another process'
+        refuse(f'{scene}: {out} is being run by {holder}: wait for it to end, or give another out=')
+    f.seek(0)
+    f.truncate()
+    f.write(f'pid {os.getpid()} on {os.uname().nodename}\n')
+    f.flush()
+    return f
 
 
 def read_pickle(path):
