@@ -110,11 +110,11 @@ def analyse(runs, I_values=(0.025, 0.1, 0.2)):
                               for a, b, _, _, z in pairs(pts, f)]}
         for name, (_, f, _) in CANDIDATES.items():
             res[name] = tested(f)
-        res['alpha'], alphas, r = best_alpha(pts)
-        res['alpha_roughness'] = float(np.nanmin(r))
+        res['alpha'] = best_alpha(pts)[0]
         # the fitted power, put to the same test: pairs with the same eta / kappa^alpha and eta 3x apart (its alpha
         # comes from these points, so a pair it fails is the stronger evidence)
-        res[POWER] = tested(lambda eta_, k_, a=res['alpha']: eta_ / k_ ** a)
+        power = tested(lambda eta_, k_, a=res['alpha']: eta_ / k_ ** a)
+        res['alpha_roughness'], res[POWER] = power['roughness'], power  # the least roughness over the alphas tried
         out[I] = res
     return out
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from common.run_io import atomic_write_text, read_csv
+from common.run_io import atomic_write_bytes, atomic_write_text, read_csv
 
 LAST = ('strain', 'time', 'iter', 'int_sxx', 'int_syy', 'int_sxy', 'int_syx')
 LARGEST = ('max_overlap',)
@@ -48,12 +48,7 @@ def write_csv_gz(path, columns):
     rows = np.column_stack([np.asarray(v, dtype=float) for v in columns.values()]) if columns else []
     for row in rows:
         buf.write(','.join(repr(float(x)) for x in row) + '\n')
-    tmp = path.with_name(path.name + '.tmp')
-    with open(tmp, 'wb') as f:
-        f.write(gzip.compress(buf.getvalue().encode(), mtime=0))  # mtime 0: the same data give the same bytes
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    atomic_write_bytes(path, gzip.compress(buf.getvalue().encode(), mtime=0))  # mtime 0: the same data, the same bytes
 
 
 def collect_run(run, target, every):

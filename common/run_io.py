@@ -9,14 +9,19 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-def atomic_write_text(path, text):
+def atomic_write_bytes(path, data):
+    """Written to path.tmp, flushed to the disk, then renamed: path is the old file or the whole new one."""
     path = Path(path)
     tmp = path.with_name(path.name + '.tmp')
-    with open(tmp, 'w') as f:
-        f.write(text)
+    with open(tmp, 'wb') as f:
+        f.write(data)
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
+
+
+def atomic_write_text(path, text):
+    atomic_write_bytes(path, text.encode())
 
 
 def atomic_write_json(path, data):

@@ -17,7 +17,7 @@ import pickle
 import time
 from pathlib import Path
 
-from common.run_io import CsvLog, atomic_save_state, atomic_write_json, previous_state, provenance
+from common.run_io import CsvLog, atomic_save_state, atomic_write_bytes, atomic_write_json, previous_state, provenance
 from run_failure import guarded_run
 from scene_params import BadInput, refuse
 
@@ -160,13 +160,3 @@ def read_pickle(path):
         return pickle.loads(path.read_bytes())
     except Exception:  # truncated, damaged or foreign: not a progress of ours
         return None
-
-
-def atomic_write_bytes(path, data):
-    tmp = path.with_name(path.name + '.tmp')
-    with open(tmp, 'wb') as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
