@@ -30,3 +30,16 @@ def test_a_finished_grid_says_so_and_marks_an_unsteady_point():
     rows = [{'kappa': 1e5, 'eta': 10.0, 'I': 0.025, 'mu': 0.41, 'homogeneous': 1, 'steady': 0}]
     lines = grid_section(rows, [], {1e5: ((10,), (0.025,))})
     assert '| 10 | 0.410 s |' in lines and lines[-2] == '1 of 1 points run.'
+
+
+def test_make_campaign_runs_every_point_of_the_report_grids():
+    """The grids the report checks and the points `make campaign` runs are kept in two places (analysis.report
+    and the Makefile): every grid point must be in the Makefile's list, or the campaign could never fill the table."""
+    import subprocess
+    from analysis.report import GRIDS
+    from conftest import REPO
+    out = subprocess.run(['make', '-s', '-C', str(REPO), '--eval', 'show-points: ; @echo $(CAMPAIGN_POINTS)', 'show-points'],
+                         capture_output=True, text=True, check=True).stdout
+    listed = {tuple(float(x) for x in p.split(':')) for p in out.split()}
+    wanted = {(k, float(e), float(i)) for k, (etas, Is) in GRIDS.items() for e in etas for i in Is}
+    assert len(listed) > 40 and not wanted - listed, sorted(wanted - listed)
