@@ -13,7 +13,7 @@ import numpy as np
 from analysis.figures import load_incline
 from common.incline_profiles import stopped_at
 from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check
-from common.run_io import atomic_write_text
+from common.run_io import atomic_write_text, read_csv, series_file
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
@@ -209,16 +209,41 @@ def failed_markers(roots):
                   if not (p.parent / 'summary.json').exists())
 
 
+def overlaps_before(run_dir):
+    """(mean overlap, median of the records' largest overlap, 4 eta/kappa), in d, of a failed plane-shear run up to
+    its failure: how close its contacts sat to the limit, against where the attraction alone holds them (a cohesive
+    contact at rest has kn h = sqrt(4 kn Nc h): h = 4 Nc/kn). None when it is not a plane-shear run with a series."""
+    params_file = Path(run_dir) / 'params.json'
+    series = series_file(run_dir, 'timeseries.csv')
+    if not params_file.exists() or not series.exists():
+        return None
+    params = json.loads(params_file.read_text())
+    s = read_csv(series)
+    if 'eta' not in params or 'max_overlap' not in s:
+        return None
+    attraction = 4 * float(params['eta']) / kappa({'params': params})
+    if not s['max_overlap']:  # failed before its first record
+        return np.nan, np.nan, attraction
+    return float(np.mean(s['mean_overlap'])), float(np.median(s['max_overlap'])), attraction
+
+
 def failed_section(roots):
     """The runs that blew up (failed.json, no summary.json) and why: they are not in the tables above."""
     failed = failed_markers(roots)
     if not failed:
         return []
-    lines = ['## Failed runs', '', '| run | cause | setting to change |', '|---|---|---|']
+    lines = ['## Failed runs', '',
+             'Overlaps up to the failure (plane shear): the mean, the median of each record\'s largest, and 4η/κ, the '
+             'overlap at which the attraction alone holds a contact (kn h = √(4 kn Nc h)). Where the mean is 4η/κ and '
+             'the largest sit at a few times it, a fluctuation of the largest reaching the limit is the soft contacts\' '
+             'limit at this κ, which a larger κ moves.', '',
+             '| run | cause | setting to change | mean overlap (d) | largest, median (d) | 4η/κ (d) |', '|---|---|---|---|---|---|']
     for p in failed:
         f = json.loads(p.read_text())
+        o = overlaps_before(p.parent)
+        tail = ' | '.join(f'{x:.4f}' if np.isfinite(x) else '–' for x in (o or (np.nan,) * 3))
         lines.append(f"| {p.parent.relative_to(Path(p.parents[2]))} | {f.get('cause', f.get('error', '?'))} at {f.get('where', '?')} "
-                     f"(step {f.get('iter', '?')}) | {f.get('setting', '')} |")
+                     f"(step {f.get('iter', '?')}) | {f.get('setting', '')} | {tail} |")
     return lines + ['']
 
 

@@ -43,3 +43,21 @@ def test_make_campaign_runs_every_point_of_the_report_grids():
     listed = {tuple(float(x) for x in p.split(':')) for p in out.split()}
     wanted = {(k, float(e), float(i)) for k, (etas, Is) in GRIDS.items() for e in etas for i in Is}
     assert len(listed) > 40 and not wanted - listed, sorted(wanted - listed)
+
+
+def test_failed_table_puts_the_overlaps_before_the_failure_against_the_attraction_range(tmp_path):
+    """A cohesive contact at rest sits at h = 4 Nc/kn = 4 eta/kappa d; the failed-runs table sets the run's mean and
+    typical largest overlap beside it (numbers from a series written as a scene writes it, gzipped as collected)."""
+    import gzip
+    from analysis.report import failed_section
+    runs = tmp_path / 'shear'
+    marker = failed_run(runs, 1e4, 70.0, 0.3)
+    rows = ['strain,mean_overlap,max_overlap', '0.1,0.027,0.05', '0.2,0.029,0.07', '0.3,0.028,0.09']
+    (marker.parent / 'timeseries.csv.gz').write_bytes(gzip.compress(('\n'.join(rows) + '\n').encode()))
+    early = failed_run(runs, 1e3, 10.0, 0.1)  # failed before its first record
+    (early.parent / 'timeseries.csv').write_text('strain,mean_overlap,max_overlap\n')
+    lines = failed_section([runs])
+    line = next(l for l in lines if 'I0.3_eta70' in l)
+    assert line.endswith('| 0.0280 | 0.0700 | 0.0280 |'), line
+    line = next(l for l in lines if 'I0.1_eta10' in l)
+    assert line.endswith('| – | – | 0.0400 |'), line
