@@ -170,3 +170,13 @@ def test_a_batch_table_with_a_bad_cell_fails_that_job_with_one_line(tmp_path):
     # yade-batch itself exits 0 when a job fails; it reports the job FAILED
     assert 'FAILED' in proc.stdout and not (tmp_path / 'a').exists()
 
+
+
+def test_overlap_advice_names_kappa_alone_when_the_contacts_are_soft():
+    """A run whose mean overlap is a tenth of the 0.1 d limit (cohesion holds contacts at 4 eta/kappa d) is told to
+    raise kappa: a smaller time step did not keep such runs from failing. Otherwise either may help."""
+    import sys
+    sys.path.insert(0, str(REPO / 'yade_scripts'))
+    from shear_params import overlap_advice
+    assert overlap_advice(0.028) == 'raise kappa (the mean overlap is 0.028 d: the contacts are too soft for this flow)'
+    assert overlap_advice(0.004) == 'raise kappa or lower dt_fraction'

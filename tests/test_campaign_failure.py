@@ -14,7 +14,7 @@ def test_a_blow_up_leaves_failed_json_and_the_campaign_goes_on_and_lists_it(tmp_
     assert proc.returncode != 0  # make -k: the failed point fails the make, after the others ran
     failed = next(tmp_path.rglob('I1_eta0/failed.json'))
     f = json.loads(failed.read_text())
-    assert f['cause'].startswith('overlap') and f['setting'] == 'raise kappa or lower dt_fraction' and f['iter'] > 0
+    assert f['cause'].startswith('overlap') and f['setting'].startswith('raise kappa') and f['iter'] > 0
     assert not (failed.parent / 'summary.json').exists()
     assert next(tmp_path.rglob('I0.2_eta0/summary.json')).exists()
     assert 'run failed' in proc.stdout and 'ERROR: unstable run at strain' in proc.stdout  # the log's last lines
@@ -24,5 +24,5 @@ def test_a_blow_up_leaves_failed_json_and_the_campaign_goes_on_and_lists_it(tmp_
     subprocess.run(['/usr/bin/python3', '-m', 'analysis.report', '--results', str(tmp_path), '--shear', str(shear),
                     '--out', str(report)], cwd=REPO, check=True, capture_output=True, timeout=300)
     text = report.read_text()
-    assert '## Failed runs' in text and 'I1_eta0' in text and 'raise kappa or lower dt_fraction' in text
+    assert '## Failed runs' in text and 'I1_eta0' in text and f['setting'] in text
     assert 'failed runs (1)' in text  # its CPU counts in the campaign's cost

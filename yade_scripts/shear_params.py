@@ -6,6 +6,17 @@ from scene_params import check_ranges
 
 MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid (the run-time guard's limit)
 
+
+def overlap_advice(mean_overlap):
+    """What to change when the largest overlap passes MAX_OVERLAP. Where the mean overlap is already a tenth of it
+    the contacts are too soft for the flow (cohesion alone holds a contact at 4 eta/kappa d), and a smaller time step
+    does not help: at kappa = 1e4, eta = 70, I = 0.2 and 0.3 (mean overlap 0.028 d) the runs at dt_fraction = 0.01
+    failed as those at 0.02 did, after 14 and 20 strain units (results/campaign.md)."""
+    if mean_overlap >= MAX_OVERLAP / 10:
+        return f'raise kappa (the mean overlap is {mean_overlap:.3g} d: the contacts are too soft for this flow)'
+    return 'raise kappa or lower dt_fraction'
+
+
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
     'I': (0.05, lambda v: 0 < v <= 1, 'in (0, 1]'),

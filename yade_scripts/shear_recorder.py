@@ -4,7 +4,7 @@ import math
 from yade import O
 
 from run_failure import UnstableRun
-from shear_params import MAX_OVERLAP
+from shear_params import MAX_OVERLAP, overlap_advice
 
 COLUMNS = ['strain', 'time', 'iter', 'L', 'H', 'sxx', 'syy', 'sxy', 'syx', 'mu_star', 'I_measured', 'nu', 'z',
            'z_no_rattlers', 'rattler_fraction', 'attractive_fraction', 'kinetic_energy', 'mean_overlap',
@@ -81,14 +81,16 @@ class ShearRecorder:
 
     @staticmethod
     def guard(row):
+        """Stops a run whose record shows a blow-up or grains no longer nearly rigid (UnstableRun)."""
         values = dict(zip(COLUMNS, row))
         where = f"strain {values['strain']:.3f}"
         if not all(math.isfinite(values[k]) for k in ('sxx', 'syy', 'sxy', 'H', 'kinetic_energy', 'max_overlap')):
             raise UnstableRun(where, 'stress, height or velocities are not finite', 'lower dt_fraction')
         if values['max_overlap'] > MAX_OVERLAP:
             raise UnstableRun(where, f"overlap {values['max_overlap']:.3g} d exceeds {MAX_OVERLAP} d",
-                              'raise kappa or lower dt_fraction')
+                              overlap_advice(values['mean_overlap']))
         per_grain = values['kinetic_energy'] / len(O.bodies)
         if per_grain > MAX_KINETIC_PER_GRAIN:
             raise UnstableRun(where, f'kinetic energy per grain {per_grain:.3g} P d^2 exceeds {MAX_KINETIC_PER_GRAIN:g}',
                               'lower dt_fraction')
+
