@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.figures import load_incline
+from common.homogeneity import windowed_index
 from common.incline_profiles import stopped_at
 from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check
 from common.run_io import atomic_write_text, read_csv, series_file
@@ -209,39 +210,58 @@ def failed_markers(roots):
                   if not (p.parent / 'summary.json').exists())
 
 
-def overlaps_before(run_dir):
-    """(mean overlap, median of the records' largest overlap, 4 eta/kappa), in d, of a failed plane-shear run up to
-    its failure: how close its contacts sat to the limit, against where the attraction alone holds them (a cohesive
-    contact at rest has kn h = sqrt(4 kn Nc h): h = 4 Nc/kn). None when it is not a plane-shear run with a series."""
+def before_failure(run_dir):
+    """What a failed plane-shear run's records show up to its failure, or None when it is not a plane-shear run with
+    a series: {'mean_overlap', 'largest_overlap' (median of the records' largest), 'attraction' (4 eta/kappa: a
+    cohesive contact at rest has kn h = sqrt(4 kn Nc h), h = 4 Nc/kn), in d; 'banding_end' (the banding index of the
+    last one-strain window), 'kinetic_rise' (the kinetic energy of the last tenth of the records over the median of
+    all)}; NaN where the run has too few records."""
     params_file = Path(run_dir) / 'params.json'
     series = series_file(run_dir, 'timeseries.csv')
     if not params_file.exists() or not series.exists():
         return None
     params = json.loads(params_file.read_text())
-    s = read_csv(series)
+    s = {k: np.asarray(v) for k, v in read_csv(series).items()}
     if 'eta' not in params or 'max_overlap' not in s:
         return None
-    attraction = 4 * float(params['eta']) / kappa({'params': params})
-    if not s['max_overlap']:  # failed before its first record
-        return np.nan, np.nan, attraction
-    return float(np.mean(s['mean_overlap'])), float(np.median(s['max_overlap'])), attraction
+    out = {'attraction': 4 * float(params['eta']) / kappa({'params': params}), 'mean_overlap': np.nan,
+           'largest_overlap': np.nan, 'banding_end': np.nan, 'kinetic_rise': np.nan}
+    if len(s['max_overlap']):
+        ke = s['kinetic_energy']
+        out.update(mean_overlap=float(np.mean(s['mean_overlap'])), largest_overlap=float(np.median(s['max_overlap'])),
+                   kinetic_rise=float(np.mean(ke[-max(1, len(ke) // 10):]) / np.median(ke)))
+    profiles = series_file(run_dir, 'velocity_profiles.csv')
+    if profiles.exists():
+        pr = read_csv(profiles)
+        layers = [c for c in pr if c.startswith('layer')]
+        if pr['strain'] and layers:
+            y = (np.arange(len(layers)) + 0.5) / len(layers)
+            _, index, _ = windowed_index(pr['strain'], np.column_stack([pr[c] for c in layers]), y)
+            if len(index):
+                out['banding_end'] = float(index[-1])
+    return out
 
 
 def failed_section(roots):
-    """The runs that blew up (failed.json, no summary.json) and why: they are not in the tables above."""
+    """The runs that blew up (failed.json, no summary.json), why, and what their records show before it: they are
+    not in the tables above."""
     failed = failed_markers(roots)
     if not failed:
         return []
     lines = ['## Failed runs', '',
-             'Overlaps up to the failure (plane shear): the mean, the median of each record\'s largest, and 4η/κ, the '
-             'overlap at which the attraction alone holds a contact (kn h = √(4 kn Nc h)). Where the mean is 4η/κ and '
-             'the largest sit at a few times it, a fluctuation of the largest reaching the limit is the soft contacts\' '
-             'limit at this κ, which a larger κ moves.', '',
-             '| run | cause | setting to change | mean overlap (d) | largest, median (d) | 4η/κ (d) |', '|---|---|---|---|---|---|']
+             'Before the failure (plane shear): the mean overlap, the median of each record\'s largest, and 4η/κ, the '
+             'overlap at which the attraction alone holds a contact (kn h = √(4 kn Nc h)); the banding index of the last '
+             'strain unit (homogeneous below 0.2); the kinetic energy of the last tenth of the records over its median. '
+             'A mean overlap at 4η/κ, a band and a rising kinetic energy say that the flow localised and the soft '
+             'contacts met impacts they could not hold: a limit of this κ, which a larger κ moves.', '',
+             '| run | cause | setting to change | mean overlap (d) | largest, median (d) | 4η/κ (d) | banding at the end '
+             '| kinetic energy at the end ÷ median |', '|---|---|---|---|---|---|---|---|']
+    fmt = {'mean_overlap': '{:.4f}', 'largest_overlap': '{:.4f}', 'attraction': '{:.4f}', 'banding_end': '{:.2f}',
+           'kinetic_rise': '{:.1f}'}
     for p in failed:
         f = json.loads(p.read_text())
-        o = overlaps_before(p.parent)
-        tail = ' | '.join(f'{x:.4f}' if np.isfinite(x) else '–' for x in (o or (np.nan,) * 3))
+        b = before_failure(p.parent) or {}
+        tail = ' | '.join(fmt[k].format(b[k]) if np.isfinite(b.get(k, np.nan)) else '–' for k in fmt)
         lines.append(f"| {p.parent.relative_to(Path(p.parents[2]))} | {f.get('cause', f.get('error', '?'))} at {f.get('where', '?')} "
                      f"(step {f.get('iter', '?')}) | {f.get('setting', '')} | {tail} |")
     return lines + ['']

@@ -45,19 +45,29 @@ def test_make_campaign_runs_every_point_of_the_report_grids():
     assert len(listed) > 40 and not wanted - listed, sorted(wanted - listed)
 
 
-def test_failed_table_puts_the_overlaps_before_the_failure_against_the_attraction_range(tmp_path):
+def test_failed_table_puts_the_overlaps_band_and_kinetic_energy_before_the_failure(tmp_path):
     """A cohesive contact at rest sits at h = 4 Nc/kn = 4 eta/kappa d; the failed-runs table sets the run's mean and
-    typical largest overlap beside it (numbers from a series written as a scene writes it, gzipped as collected)."""
+    typical largest overlap beside it, with the banding index of its last strain unit and the rise of its kinetic
+    energy (numbers from series written as a scene writes them, gzipped as collected)."""
     import gzip
+    import numpy as np
     from analysis.report import failed_section
+    from common.homogeneity import banding_index
     runs = tmp_path / 'shear'
     marker = failed_run(runs, 1e4, 70.0, 0.3)
-    rows = ['strain,mean_overlap,max_overlap', '0.1,0.027,0.05', '0.2,0.029,0.07', '0.3,0.028,0.09']
+    ke = [1.0] * 18 + [3.0, 5.0]  # the last tenth at 4x the median
+    rows = ['strain,mean_overlap,max_overlap,kinetic_energy'] + [f'{0.1 * k},0.028,{0.05 + 0.001 * k},{e}' for k, e in enumerate(ke)]
     (marker.parent / 'timeseries.csv.gz').write_bytes(gzip.compress(('\n'.join(rows) + '\n').encode()))
+    y = (np.arange(8) + 0.5) / 8
+    step = np.where(y < 0.5, 0.0, 1.0)  # all the shear in one band: index 1
+    prof = ['strain,' + ','.join(f'layer{k}' for k in range(8))]
+    prof += [f'{0.1 * k},' + ','.join(f'{u:g}' for u in step) for k in range(20)]
+    (marker.parent / 'velocity_profiles.csv.gz').write_bytes(gzip.compress(('\n'.join(prof) + '\n').encode()))
     early = failed_run(runs, 1e3, 10.0, 0.1)  # failed before its first record
-    (early.parent / 'timeseries.csv').write_text('strain,mean_overlap,max_overlap\n')
+    (early.parent / 'timeseries.csv').write_text('strain,mean_overlap,max_overlap,kinetic_energy\n')
     lines = failed_section([runs])
     line = next(l for l in lines if 'I0.3_eta70' in l)
-    assert line.endswith('| 0.0280 | 0.0700 | 0.0280 |'), line
+    band = banding_index(y, step)  # 0.99 with 8 layers; the noise (the halves' difference) is zero
+    assert band > 0.95 and line.endswith(f'| 0.0280 | 0.0595 | 0.0280 | {band:.2f} | 4.0 |'), line
     line = next(l for l in lines if 'I0.1_eta10' in l)
-    assert line.endswith('| – | – | 0.0400 |'), line
+    assert line.endswith('| – | – | 0.0400 | – | – |'), line
