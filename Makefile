@@ -25,6 +25,7 @@ help:
 	@echo "make figures      the paper's Fig. 2 and 3 and nu, z against I, in RESULTS/figures (PNG and PDF)"
 	@echo "make report       RESULTS/report.md: the law, how it was obtained, the figures (runs what is missing)"
 	@echo "make shear-table  the shear campaign as a yade-batch table"
+	@echo "make status       each run under RESULTS: finished, failed, running (by which process), or stopped where it can be continued"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
 	@echo "make bench-incline the incline's step (gravity, fixed base, layer stresses): flowing-disk-steps/s, 3 repeats"
@@ -214,7 +215,7 @@ RAMP_RUNS := $(foreach r,$(RAMP_RATE),$(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
 progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
 
-.PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect bad-input-table
+.PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect status bad-input-table
 shear: $(SHEAR_RUNS)
 incline: $(INCLINE_RUNS)
 ramps: $(RAMP_RUNS)
@@ -305,6 +306,10 @@ campaign: report
 # incline and shear runs taken in turn, so that with -j 2 one core goes to each until the inclines are done
 interleave = $(subst @, ,$(join $(addsuffix @,$(1)),$(2)))
 campaign-runs: $(call interleave,$(RAMP_RUNS) $(INCLINE_RUNS),$(SHEAR_RUNS))
+
+# what each run under RESULTS is doing now (a run holds its directory's lock while it lives)
+status:
+	@$(PYTHON) -m analysis.status $(RESULTS)
 
 # finished runs of RESULTS copied into PUBLISH (summaries, coarsened gzipped series; never states) to commit
 PUBLISH ?= results/campaign

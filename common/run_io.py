@@ -1,9 +1,11 @@
 """Run directories: atomic writes, provenance. A file that exists is complete (written then renamed)."""
 import csv
+import fcntl
 import io
 import json
 import os
 import subprocess
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -107,6 +109,50 @@ def atomic_save_state(path):
         except OSError:  # no hard links here: a moment without `path` (a resume falls back to the previous state)
             os.replace(path, prev)
     os.replace(tmp, path)
+
+
+RUN_LOCK = '.lock'  # held by the process running a directory, for as long as it lives
+
+
+def take_run_lock(directory, patience=2.0):
+    """(open file holding directory's run lock, None), or (None, who holds it) when another process does. The kernel
+    drops the lock when the file is closed or the process ends, even on SIGKILL: a killed run leaves no stale lock.
+    Tries for `patience` seconds: a reader (run_lock_holder) holds it shared for an instant."""
+    f = open(Path(directory) / RUN_LOCK, 'a+')
+    deadline = time.monotonic() + patience
+    while True:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            break
+        except BlockingIOError:
+            if time.monotonic() < deadline:
+                time.sleep(0.05)
+                continue
+            f.seek(0)
+            holder = f.read().strip() or 'another process'
+            f.close()
+            return None, holder
+    f.seek(0)
+    f.truncate()
+    f.write(f'pid {os.getpid()} on {os.uname().nodename}\n')
+    f.flush()
+    return f, None
+
+
+def run_lock_holder(directory):
+    """Who runs the directory now ('pid P on HOST'), or None. A directory without a lock file is not running (a run
+    takes its lock before it writes anything). Holds the lock shared for an instant, which take_run_lock waits out."""
+    path = Path(directory) / RUN_LOCK
+    try:
+        f = open(path)
+    except OSError:
+        return None
+    with f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return f.read().strip() or 'another process'
+        return None
 
 
 def git(*args):

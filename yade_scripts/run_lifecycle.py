@@ -10,18 +10,18 @@ on one results tree, a job started twice) stops with one line instead of writing
     if run.finished: exit;  run.resume(load, reaches) or build a new scene, run.started()
     run.checkpoint({'timeseries.csv': rows}, progress=..., force_state=...);  run.run(steps);  run.finish(summary)
 """
-import fcntl
 import json
 import os
 import pickle
 import time
 from pathlib import Path
 
-from common.run_io import CsvLog, atomic_save_state, atomic_write_bytes, atomic_write_json, previous_state, provenance
+from common.run_io import (CsvLog, atomic_save_state, atomic_write_bytes, atomic_write_json, previous_state, provenance,
+                          take_run_lock)
 from run_failure import guarded_run
 from scene_params import BadInput, refuse
 
-STATE, PROGRESS, LOCK = 'state.yade.gz', 'progress.pkl', '.lock'
+STATE, PROGRESS = 'state.yade.gz', 'progress.pkl'
 
 
 def check_same_run(out, p, scene, may_differ, kind_key):
@@ -139,20 +139,11 @@ class RunDir:
 
 
 def hold_lock(out, scene):
-    """The directory's lock, held until the process ends (the kernel drops it then, even on SIGKILL, so a
-    killed run never leaves a stale lock). Refuses the run when another process holds it."""
-    f = open(out / LOCK, 'a+')
-    try:
-        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        f.seek(0)
-        holder = f.read().strip() or 'another process'
+    """The directory's run lock, held until the process ends; refuses the run when another process holds it."""
+    lock, holder = take_run_lock(out)
+    if lock is None:
         refuse(f'{scene}: {out} is being run by {holder}: wait for it to end, or give another out=')
-    f.seek(0)
-    f.truncate()
-    f.write(f'pid {os.getpid()} on {os.uname().nodename}\n')
-    f.flush()
-    return f
+    return lock
 
 
 def read_pickle(path):
