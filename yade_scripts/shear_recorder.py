@@ -93,4 +93,3 @@ class ShearRecorder:
         if per_grain > MAX_KINETIC_PER_GRAIN:
             raise UnstableRun(where, f'kinetic energy per grain {per_grain:.3g} P d^2 exceeds {MAX_KINETIC_PER_GRAIN:g}',
                               'lower dt_fraction')
-
