@@ -94,6 +94,27 @@ def pairs(pts, f):
     return out
 
 
+KAPPA_STEP = 2.5  # kappa_slopes: stiffnesses at least this far apart, so that a slope is not a difference of noise
+
+
+def kappa_slopes(pts, step=KAPPA_STEP):
+    """How fast mu* falls with kappa at each eta: [{'eta', 'from', 'to', 'slope', 'err'}], slope = d ln mu*/d ln kappa
+    between successive stiffnesses of that eta (each at least `step` times the one before). A single power
+    eta / kappa^alpha implies slope = -alpha d ln mu*/d ln eta along the collapse curve, so its sign and size tell how
+    the kappa dependence changes with eta and with kappa."""
+    out = []
+    for eta in sorted({p[0] for p in pts}):
+        chain = []
+        for p in sorted((p for p in pts if p[0] == eta), key=lambda p: p[1]):
+            if not chain or p[1] >= step * chain[-1][1]:
+                chain.append(p)
+        for (_, k1, m1, e1), (_, k2, m2, e2) in zip(chain, chain[1:]):
+            span = np.log(k2 / k1)
+            out.append({'eta': eta, 'from': k1, 'to': k2, 'slope': float(np.log(m2 / m1) / span),
+                        'err': float(np.hypot(e1 / m1, e2 / m2) / span)})
+    return out
+
+
 def analyse(runs, I_values=(0.025, 0.1, 0.2)):
     """{I: {'points', per candidate: roughness and its pairs, 'alpha': best alpha}} for the I with data."""
     out = {}
@@ -115,6 +136,7 @@ def analyse(runs, I_values=(0.025, 0.1, 0.2)):
         # comes from these points, so a pair it fails is the stronger evidence)
         power = tested(lambda eta_, k_, a=res['alpha']: eta_ / k_ ** a)
         res['alpha_roughness'], res[POWER] = power['roughness'], power  # the least roughness over the alphas tried
+        res['kappa_slopes'] = kappa_slopes(pts)
         out[I] = res
     return out
 

@@ -162,6 +162,12 @@ def collapse_section(runs):
             cells.append(('' if n == POWER else f"{r[n]['roughness']:.1f}, ") + f"{verdict(n, r)}{', ' + z if z else ''}")
         lines.append(f"| {I:g} | {len(r['points'])} | {r['alpha']:.2f} (roughness {r['alpha_roughness']:.1f}) | "
                      + ' | '.join(cells) + ' |')
+    lines += ['', 'How fast μ* falls with κ: d ln μ*/d ln κ between successive stiffnesses of each η (at least '
+              '2.5× apart). One power η/κ^α makes it −α d ln μ*/d ln η along its curve.', '',
+              '| I | η | κ | d ln μ*/d ln κ |', '|---|---|---|---|']
+    for I, r in res.items():
+        lines += [f"| {I:g} | {q['eta']:g} | {q['from']:g} → {q['to']:g} | {q['slope']:+.3f} ± {q['err']:.3f} |"
+                  for q in r['kappa_slopes']]
     return lines + ['']
 
 

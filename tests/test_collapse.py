@@ -58,3 +58,16 @@ def test_the_fitted_power_is_put_to_the_pair_test_and_fails_where_mu_is_no_funct
         r['mu_star']['mean'] += 0.004 * r['params']['eta']
     res = analyse(runs)[0.1]
     assert abs(res['alpha'] - 0.5) > 0.1 and verdict(POWER, res) == 'fails', res[POWER]
+
+
+def test_kappa_slopes_recover_the_power_of_kappa_and_skip_stiffnesses_too_close():
+    """mu* = 0.5 (kappa/1e4)^-0.2 at eta = 30 and ^-0.05 at eta = 10: the slopes between stiffnesses 2.5x or more
+    apart are -0.2 and -0.05, with the errors of the two points propagated; 9e4 next to 1e5 is skipped."""
+    from analysis.collapse import kappa_slopes
+    pts = [(30.0, k, 0.5 * (k / 1e4) ** -0.2, 0.01) for k in (1e4, 9e4, 1e5, 1e6)]
+    pts += [(10.0, k, 0.4 * (k / 1e4) ** -0.05, 0.004) for k in (1e4, 1e5)]
+    rows = kappa_slopes(pts)
+    assert [(r['eta'], r['from'], r['to']) for r in rows] == [(10, 1e4, 1e5), (30, 1e4, 9e4), (30, 9e4, 1e6)]
+    assert [round(r['slope'], 12) for r in rows] == [-0.05, -0.2, -0.2]
+    m1, m2 = 0.4, 0.4 * 10 ** -0.05
+    assert abs(rows[0]['err'] - np.hypot(0.004 / m1, 0.004 / m2) / np.log(10)) < 1e-12
