@@ -180,3 +180,14 @@ def test_overlap_advice_names_kappa_alone_when_the_contacts_are_soft():
     from shear_params import overlap_advice
     assert overlap_advice(0.028) == 'raise kappa (the mean overlap is 0.028 d: the contacts are too soft for this flow)'
     assert overlap_advice(0.004) == 'raise kappa or lower dt_fraction'
+
+
+def test_a_run_as_soft_as_those_that_failed_is_warned_before_it_starts():
+    """4 eta/kappa = 0.028 d (eta = 70, kappa = 1e4: the campaign's failures) gets a warning naming a stiffness that
+    ran at every I; 0.012 d (eta = 30, kappa = 1e4, which did) gets none."""
+    import sys
+    sys.path.insert(0, str(REPO / 'yade_scripts'))
+    from shear_params import softness_warning
+    line = softness_warning({'eta': 70.0, 'kappa': 1e4})
+    assert line.startswith('WARNING: plane shear: 4 eta/kappa = 0.028 d') and 'kappa >= 2.33e+04' in line
+    assert softness_warning({'eta': 30.0, 'kappa': 1e4}) is None

@@ -26,12 +26,14 @@ from packing import polydisperse_radii, random_loose_packing
 from run_lifecycle import RunDir
 from scene_params import read_params
 from common.run_io import REPO, read_csv
-from shear_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name
+from shear_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name, softness_warning
 from run_failure import UnstableRun, failed
 from shear_recorder import COLUMNS, ShearRecorder
 
 # --- parameters: command line key=value, or a yade-batch table line --------------------------------
 p = read_params(PARAMETERS, check, 'plane shear')
+if softness_warning(p):
+    print(softness_warning(p), flush=True)
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
 run = RunDir(out, p, 'plane shear', kind_key='I', may_differ=RESUME_MAY_DIFFER, state_every=p['state_every'])
 series_file = out / 'timeseries.csv'

@@ -17,6 +17,23 @@ def overlap_advice(mean_overlap):
     return 'raise kappa or lower dt_fraction'
 
 
+# Force-free overlaps 4 eta/kappa (in d) of the campaign's runs: at 0.02 d and above they failed at I >= 0.2 (eta = 50
+# and 70 at kappa = 1e4: 0.020 and 0.028 d; eta = 10 at kappa = 1e3: 0.04 d), passing 0.1 d; at 0.012 d and below
+# (eta = 30 at kappa = 1e4, every stiffer run) they ran at every I (results/campaign.md)
+SOFT_OVERLAP, RIGID_ENOUGH = 0.02, 0.012
+
+
+def softness_warning(full):
+    """A line to print before a run whose cohesive contacts are this soft, or None: it may fail after hours."""
+    rest = 4 * full['eta'] / full['kappa']
+    if rest < SOFT_OVERLAP:
+        return None
+    return (f"WARNING: plane shear: 4 eta/kappa = {rest:.3g} d, the overlap at which cohesion alone holds a contact, is "
+            f"{rest / MAX_OVERLAP:.0%} of the {MAX_OVERLAP} d limit: the campaign's runs this soft banded, and failed at "
+            f"I >= 0.2 after up to 160 strain units; those at 4 eta/kappa <= {RIGID_ENOUGH} d ran at every I "
+            f"(here kappa >= {4 * full['eta'] / RIGID_ENOUGH:.3g})")
+
+
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
     'I': (0.05, lambda v: 0 < v <= 1, 'in (0, 1]'),
