@@ -216,10 +216,15 @@ ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
 progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
 
 .PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect status bad-input-table
+failures = @$(PYTHON) -m analysis.progress --fail-if-failed $(RESULTS) $(1)
 shear: $(SHEAR_RUNS)
+	$(call failures,$(SHEAR_RUNS))
 incline: $(INCLINE_RUNS)
+	$(call failures,$(INCLINE_RUNS))
 ramps: $(RAMP_RUNS)
+	$(call failures,$(RAMP_RUNS))
 runs: $(ALL_RUNS)
+	$(call failures,$(ALL_RUNS))
 
 # ---- where a run goes: a core of this machine, or a SLURM job of its own (LAUNCH=slurm; make -j N bounds the
 # jobs in flight). SLURM_OPTS: sbatch's other options (--partition, --account, --qos); SLURM_MEM per job.
@@ -245,7 +250,16 @@ check-vars:
 restored = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/summary.json" ] \
   && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/ && echo "restored $(@D) from $(REUSE)"
 started = mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
-failed = { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; exit 1; }
+# A run that blew up (it leaves failed.json) is a point done, and failed: its recipe succeeds, so that the law and the
+# report are made from the other points and list it; any other error fails the target. A point that failed before,
+# here or in REUSE, is not run again unless RETRY_FAILED=1. The targets shear, incline, ramps, runs and campaign end
+# with the count of failed points, and fail when there is one.
+RETRY_FAILED ?=
+failed = { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; [ -f $(@D)/failed.json ]; }
+known_failure = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -z "$(RETRY_FAILED)" ] && { [ -f $(@D)/failed.json ] \
+  || { [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/failed.json" ] && [ ! -f "$(REUSE)/$$rel/summary.json" ] \
+       && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/; }; } \
+  && echo "known failure, not run again: $(@D) (RETRY_FAILED=1 runs it again)"
 
 # $* = k<kappa>/I<I>_eta<eta>[_s<seed>]
 shear_point = $(subst _, ,$(lastword $(subst /, ,$(1))))
@@ -257,14 +271,14 @@ shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_ka
   strain=$(STRAIN) transient_strain=$(TRANSIENT) target_rel_error=$(call replica_tol,$(TOL_REL)) \
   target_error=$(call replica_tol,$(TOL_ABS)) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
 $(SHEAR_DIR)/%/summary.json: | plugin check-vars
-	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
+	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
 	  $(call launch,cf-shear-$(subst /,-,$*),$(SLURM_TIME_SHEAR),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args)) \
 	  || $(failed); }
 	$(call progress,$(SHEAR_RUNS))
 
 incline_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE)
 $(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin check-vars
-	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
+	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
 	  $(call launch,cf-incline-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
 	    $(incline_args) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(INCLINE_RUNS))
@@ -273,7 +287,7 @@ $(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugi
 ramp_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$(firstword $(subst _rate, ,$*)))) H=$(H) L=$(LENGTH) \
   kappa=$(KAPPA_INCLINE) ramp_rate=$(lastword $(subst _rate, ,$*))
 $(INCLINE_DIR)/ramp_%_from$(RAMP_TRANSIENT)/summary.json: | plugin check-vars
-	@$(restored) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
+	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
 	  $(call launch,cf-ramp-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
 	    protocol=ramp $(ramp_args) transient=$(RAMP_TRANSIENT) duration=1e5 $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(RAMP_RUNS))
@@ -302,6 +316,7 @@ law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done
 report: $(RESULTS)/report.md
 campaign: report
+	$(call failures,$(ALL_RUNS))
 # the runs alone (what a long background campaign runs; the analysis then reads them or their collected copy),
 # incline and shear runs taken in turn, so that with -j 2 one core goes to each until the inclines are done
 interleave = $(subst @, ,$(join $(addsuffix @,$(1)),$(2)))

@@ -1,6 +1,6 @@
 """Progress of a campaign: runs done / total, elapsed, estimated remaining.
 
-    python3 -m analysis.progress RESULTS SUMMARY...   (called by make after each run)
+    python3 -m analysis.progress [--fail-if-failed] RESULTS SUMMARY...   (called by make after each run, and last)
 """
 import json
 import os
@@ -38,7 +38,18 @@ def progress_line(results, summaries, now=None, jobs=1):
     return line
 
 
+def failed_runs(summaries):
+    """The run directories of the listed summary.json files that have failed.json and no summary."""
+    return [Path(s).parent for s in summaries if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
+
+
 if __name__ == '__main__':
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    fail_if_failed = '--fail-if-failed' in args  # make's last word on a campaign: non-zero when a point failed
+    args = [a for a in args if a != '--fail-if-failed']
+    if not args:
         sys.exit(__doc__)
-    print(progress_line(sys.argv[1], sys.argv[2:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
+    print(progress_line(args[0], args[1:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
+    if fail_if_failed and failed_runs(args[1:]):
+        sys.exit(f'{len(failed_runs(args[1:]))} point(s) failed (their failed.json and the report\'s Failed runs say why; '
+                 'RETRY_FAILED=1 runs them again)')
