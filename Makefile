@@ -249,7 +249,8 @@ check-vars:
 # a run found in REUSE (the same path below RESULTS) is copied, not run; fails when there is none
 restored = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/summary.json" ] \
   && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/ && echo "restored $(@D) from $(REUSE)"
-started = mkdir -p $(@D); [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
+# (a retried point's old failed.json goes first: the one after the run is then this run's)
+started = mkdir -p $(@D); rm -f $(@D)/failed.json; [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 # A run that blew up (it leaves failed.json) is a point done, and failed: its recipe succeeds, so that the law and the
 # report are made from the other points and list it; any other error fails the target. A point that failed before,
 # here or in REUSE, is not run again unless RETRY_FAILED=1. The targets shear, incline, ramps, runs and campaign end
