@@ -1,7 +1,6 @@
 """A run that blows up (non-finite stresses or velocities, overlaps beyond the guard, runaway kinetic energy)
 stops with its cause, the step, and the setting to change, and leaves failed.json in its directory: make's
 campaign goes on with the other points (make -k) and the progress line and the report list it."""
-import json
 import time
 
 from common.run_io import atomic_write_json
@@ -49,11 +48,3 @@ def guarded_run(out, steps):
             failed(out, err)
         raise
     (out / 'failed.json').unlink(missing_ok=True)
-
-
-def failure_of(run_dir):
-    """The failed.json of a run directory, or None."""
-    try:
-        return json.loads((run_dir / 'failed.json').read_text())
-    except (OSError, ValueError):
-        return None
