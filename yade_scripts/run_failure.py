@@ -1,6 +1,6 @@
 """A run that blows up (non-finite stresses or velocities, overlaps beyond the guard, runaway kinetic energy)
-stops with its cause, the step, and the setting to change, and leaves failed.json in its directory: make's
-campaign goes on with the other points (make -k) and the progress line and the report list it."""
+stops with its cause, the step, and the setting to change, and leaves failed.json in its directory: for make the
+point is done and failed (the campaign goes on with the other points, and the progress line and the report list it)."""
 import time
 
 from common.run_io import atomic_write_json
