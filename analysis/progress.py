@@ -16,6 +16,11 @@ def parallel_jobs(makeflags):
     return int(m.group(1) or m.group(2)) if m else 1
 
 
+def failed_runs(summaries):
+    """The run directories of the listed summary.json files that have failed.json and no summary."""
+    return [Path(s).parent for s in summaries if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
+
+
 def progress_line(results, summaries, now=None, jobs=1):
     """The line for a campaign whose runs finish as the listed summary.json files appear. The estimate
     assumes each remaining run costs the mean wall time of the finished ones, `jobs` at a time."""
@@ -25,8 +30,7 @@ def progress_line(results, summaries, now=None, jobs=1):
     done = [Path(s) for s in summaries if Path(s).exists()]
     walls = [json.loads(s.read_text()).get('wall_time_s') for s in done]
     walls = [w for w in walls if w]
-    failed = [(Path(s).parent, json.loads((Path(s).parent / 'failed.json').read_text())) for s in summaries
-              if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
+    failed = [(run, json.loads((run / 'failed.json').read_text())) for run in failed_runs(summaries)]
     left = len(summaries) - len(done) - len(failed)
     line = f'campaign {results}: {len(done)}/{len(summaries)} runs done, elapsed {(now - started) / 60:.1f} min'
     if failed:
@@ -38,11 +42,6 @@ def progress_line(results, summaries, now=None, jobs=1):
     return line
 
 
-def failed_runs(summaries):
-    """The run directories of the listed summary.json files that have failed.json and no summary."""
-    return [Path(s).parent for s in summaries if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
-
-
 if __name__ == '__main__':
     args = sys.argv[1:]
     fail_if_failed = '--fail-if-failed' in args  # make's last word on a campaign: non-zero when a point failed
@@ -50,6 +49,7 @@ if __name__ == '__main__':
     if not args:
         sys.exit(__doc__)
     print(progress_line(args[0], args[1:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
-    if fail_if_failed and failed_runs(args[1:]):
-        sys.exit(f'{len(failed_runs(args[1:]))} point(s) failed (their failed.json and the report\'s Failed runs say why; '
+    failed = failed_runs(args[1:]) if fail_if_failed else []
+    if failed:
+        sys.exit(f'{len(failed)} point(s) failed (their failed.json and the report\'s Failed runs say why; '
                  'RETRY_FAILED=1 runs them again)')

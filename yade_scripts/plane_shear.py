@@ -32,8 +32,9 @@ from shear_recorder import COLUMNS, ShearRecorder
 
 # --- parameters: command line key=value, or a yade-batch table line --------------------------------
 p = read_params(PARAMETERS, check, 'plane shear')
-if softness_warning(p):
-    print(softness_warning(p), flush=True)
+warning = softness_warning(p)
+if warning:
+    print(warning, flush=True)
 out = Path(p['out']) if p['out'] else REPO / 'runs' / 'shear' / run_name(p)
 run = RunDir(out, p, 'plane shear', kind_key='I', may_differ=RESUME_MAY_DIFFER, state_every=p['state_every'])
 series_file = out / 'timeseries.csv'

@@ -7,6 +7,11 @@ from scene_params import check_ranges
 MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid (the run-time guard's limit)
 
 
+def force_free_overlap(full):
+    """4 eta/kappa, in d: where a cohesive contact rests (kn h = sqrt(4 kn Nc h))."""
+    return 4 * full['eta'] / full['kappa']
+
+
 def overlap_advice(mean_overlap):
     """What to change when the largest overlap passes MAX_OVERLAP. Where the mean overlap is already a tenth of it
     the contacts are too soft for the flow (cohesion alone holds a contact at 4 eta/kappa d), and a smaller time step
@@ -25,7 +30,7 @@ SOFT_OVERLAP, RIGID_ENOUGH = 0.02, 0.012
 
 def softness_warning(full):
     """A line to print before a run whose cohesive contacts are this soft, or None: it may fail after hours."""
-    rest = 4 * full['eta'] / full['kappa']
+    rest = force_free_overlap(full)
     if rest < SOFT_OVERLAP:
         return None
     return (f"WARNING: plane shear: 4 eta/kappa = {rest:.3g} d, the overlap at which cohesion alone holds a contact, is "
@@ -71,9 +76,9 @@ def check(params):
     if full['transient_strain'] >= full['strain']:
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
     # an attractive contact rests at N = 0 at the overlap 4 Nc/kn = 4 eta d/kappa: the guard would stop the run
-    if 4 * full['eta'] / full['kappa'] >= MAX_OVERLAP:
+    if force_free_overlap(full) >= MAX_OVERLAP:
         raise ValueError(f"plane shear: kappa = {full['kappa']:g} with eta = {full['eta']:g}: the force-free overlap of a "
-                         f"cohesive contact, 4 eta d / kappa = {4 * full['eta'] / full['kappa']:.3g} d, is beyond the "
+                         f"cohesive contact, 4 eta d / kappa = {force_free_overlap(full):.3g} d, is beyond the "
                          f"{MAX_OVERLAP} d of nearly rigid grains; kappa must be above {4 * full['eta'] / MAX_OVERLAP:g}")
     for k in ('n', 'seed', 'max_steps'):
         full[k] = int(full[k])
