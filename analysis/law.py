@@ -20,7 +20,7 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import curve_fit
 
-from common.homogeneity import homogeneity
+from common.homogeneity import homogeneity, read_profiles
 from common.run_io import atomic_write_csv, atomic_write_text, series_file
 from common.steady import friction_from_stress, shear_steady_window, steady_window
 
@@ -45,13 +45,9 @@ def load_runs(root):
             else:
                 window, _, _ = shear_steady_window(data, s['params']['transient_strain'])
             s['mu_star'] = friction_from_stress(data['time'], data['int_sxy'], data['int_syy'], window)
-            prof_path = series_file(p.parent, 'velocity_profiles.csv')
-            if prof_path.exists() and s.get('homogeneity') is not None:  # by the current rule, from the profiles
-                prof = np.genfromtxt(prof_path, delimiter=',', names=True)
-                layers = [c for c in prof.dtype.names if c.startswith('layer')]
-                y = (np.arange(len(layers)) + 0.5) / len(layers)
-                s['homogeneity'] = homogeneity(prof['strain'], np.column_stack([prof[c] for c in layers]), y,
-                                               s['steady_window']['from_strain'])
+            profiles = read_profiles(p.parent) if s.get('homogeneity') is not None else None
+            if profiles:  # by the current rule, from the profiles
+                s['homogeneity'] = homogeneity(*profiles, s['steady_window']['from_strain'])
         params_file = p.parent / 'params.json'
         s['provenance'] = json.loads(params_file.read_text()) if params_file.exists() else {}
         s['dir'] = str(p.parent)

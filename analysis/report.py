@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.figures import load_incline
-from common.homogeneity import windowed_index
+from common.homogeneity import read_profiles, windowed_index
 from common.incline_profiles import stopped_at
 from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check
 from common.run_io import atomic_write_text, read_csv, series_file
@@ -236,15 +236,10 @@ def before_failure(run_dir):
         ke = s['kinetic_energy']
         out.update(mean_overlap=float(np.mean(s['mean_overlap'])), largest_overlap=float(np.median(s['max_overlap'])),
                    kinetic_rise=float(np.mean(ke[-max(1, len(ke) // 10):]) / np.median(ke)))
-    profiles = series_file(run_dir, 'velocity_profiles.csv')
-    if profiles.exists():
-        pr = read_csv(profiles)
-        layers = [c for c in pr if c.startswith('layer')]
-        if pr['strain'] and layers:
-            y = (np.arange(len(layers)) + 0.5) / len(layers)
-            _, index, _ = windowed_index(pr['strain'], np.column_stack([pr[c] for c in layers]), y)
-            if len(index):
-                out['banding_end'] = float(index[-1])
+    profiles = read_profiles(run_dir)
+    index = windowed_index(*profiles)[1] if profiles else []
+    if len(index):
+        out['banding_end'] = float(index[-1])
     return out
 
 

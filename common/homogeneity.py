@@ -67,3 +67,18 @@ def homogeneity(strain, profiles, y, from_strain, window=WINDOW_STRAIN):
             'index_change': float(np.mean(index[half:]) - np.mean(index[:half])) if half else 0.0,
             'mean_profile_index': banding_index(y, np.nanmean(profiles[sel], axis=0)),
             'banded_above': BANDED_INDEX, 'homogeneous': bool(np.mean(index) < BANDED_INDEX)}
+
+
+def read_profiles(run_dir):
+    """(strain, profiles records x layers, layer mid-heights y/H) of a run's velocity_profiles.csv (or its gzipped
+    copy), or None when it has none or no record."""
+    from common.run_io import read_csv, series_file
+    path = series_file(run_dir, 'velocity_profiles.csv')
+    if not path.exists():
+        return None
+    data = read_csv(path)
+    layers = [c for c in data if c.startswith('layer')]
+    if not data.get('strain') or not layers:
+        return None
+    return (np.asarray(data['strain']), np.column_stack([data[c] for c in layers]),
+            (np.arange(len(layers)) + 0.5) / len(layers))
