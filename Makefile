@@ -248,8 +248,9 @@ check-vars:
 	@$(PYTHON) yade_scripts/check_campaign.py $(foreach v,$(CHECKED_VARS),'$(v)=$($(v))')
 
 # a run found in REUSE (the same path below RESULTS) is copied, not run; fails when there is none
-restored = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/summary.json" ] \
-  && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/ && echo "restored $(@D) from $(REUSE)"
+reused = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/$(1)" ]
+copy_reused = mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/
+restored = $(call reused,summary.json) && $(copy_reused) && echo "restored $(@D) from $(REUSE)"
 # (a retried point's old failed.json goes first: the one after the run is then this run's)
 started = mkdir -p $(@D); rm -f $(@D)/failed.json; [ -e $(RESULTS)/.started ] || date +%s > $(RESULTS)/.started
 # A run that blew up (it leaves failed.json) is a point done, and failed: its recipe succeeds, so that the law and the
@@ -258,9 +259,7 @@ started = mkdir -p $(@D); rm -f $(@D)/failed.json; [ -e $(RESULTS)/.started ] ||
 # with the count of failed points, and fail when there is one.
 RETRY_FAILED ?=
 failed = { echo "run failed: $(@D) (log: $(@D).log)"; tail -n 5 $(@D).log; [ -f $(@D)/failed.json ]; }
-known_failure = rel=$(patsubst $(RESULTS)/%,%,$(@D)); [ -z "$(RETRY_FAILED)" ] && { [ -f $(@D)/failed.json ] \
-  || { [ -n "$(REUSE)" ] && [ -f "$(REUSE)/$$rel/failed.json" ] && [ ! -f "$(REUSE)/$$rel/summary.json" ] \
-       && mkdir -p $(@D) && cp -r "$(REUSE)/$$rel/." $(@D)/; }; } \
+known_failure = [ -z "$(RETRY_FAILED)" ] && { [ -f $(@D)/failed.json ] || { $(call reused,failed.json) && $(copy_reused); }; } \
   && echo "known failure, not run again: $(@D) (RETRY_FAILED=1 runs it again)"
 
 # $* = k<kappa>/I<I>_eta<eta>[_s<seed>]
