@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-incline bench-instructions bench-order stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-breakdown bench-incline bench-instructions bench-order stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -28,6 +28,7 @@ help:
 	@echo "make status       each run under RESULTS: finished, failed, running (by which process), or stopped where it can be continued"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
+	@echo "make bench-breakdown ns per disk-step of each engine at steady state against n (results/step_breakdown_vs_n.csv)"
 	@echo "make bench-incline the incline's step (gravity, fixed base, layer stresses): flowing-disk-steps/s, 3 repeats"
 	@echo "make bench-order  what sorting the interactions into spatial order is worth in a long run (n = 4000, aged 20 strain units)"
 	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
@@ -149,6 +150,10 @@ bench-order: plugin $(BENCH_CELLS)/cell_n4000.json
 # disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
 bench-n: plugin
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/throughput_vs_n.py --csv results/throughput_vs_n.csv
+
+# ns per disk-step of each engine at steady state against n (1000 ... 64 000), same steps at every n
+bench-breakdown: plugin
+	$(PYTHON) bench/step_breakdown_vs_n.py --n 1000 4000 16000 64000 --csv results/step_breakdown_vs_n.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------
 # Each run is its output directory; its summary.json (written last, atomically) is the file target,

@@ -52,3 +52,15 @@ def load_cell(n):
     if not cell_file(n).exists():
         raise SystemExit(f'{cell_file(n)} is missing: bin/yade -n -x bench/prepare_cell.py {n} (make bench-lammps does it)')
     return json.loads(cell_file(n).read_text())
+
+
+def order_disks(cell, order):
+    """Number the cell's disks anew, in place, to measure what their order in memory is worth: 'saved' (as they are),
+    'strips' (rows 1.3 d high across y, by unsheared x within a row: the order SpatiallyOrderedCollider sorts the
+    interactions in) or 'random'."""
+    if order == 'strips':
+        cell['disks'].sort(key=lambda d: (math.floor(d[1] / 1.3), (d[0] - cell['xy'] * d[1] / cell['H']) % cell['L']))
+    elif order == 'random':
+        random.Random(1).shuffle(cell['disks'])
+    elif order != 'saved':
+        raise SystemExit(f'BENCH_DISK_ORDER={order}: allowed saved, strips, random')

@@ -4,13 +4,15 @@
 # at I = 0.05 under P = 1, started from the cell of bench/prepare_cell.py (the same as bench/lammps_shear.py).
 # Usage: bin/yade -j 1 -n -x bench/shear_throughput.py N [STEPS] [lean|flat|stock] [VERLET] [WARM]
 # (VERLET: the collider's sweep distance in units of the smallest radius, default 0.1 as the scenes'; WARM: steps run
-# before the measured ones, default 1000)
+# before the measured ones, default 1000). BENCH_DISK_ORDER=strips|random numbers the disks anew before they are added
+# (strips: as the collider sorts the interactions; default: as saved), to measure what the disks' order in memory is worth.
+import os
 import sys
 import time
 
 from yade import O
 
-from bench.dense_lattice import load_cell
+from bench.dense_lattice import load_cell, order_disks
 from bench.yade_cell import shear_cell
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
@@ -20,6 +22,7 @@ lean = path != 'stock'
 verlet = float(sys.argv[4]) if len(sys.argv) > 4 else 0.1
 warm = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
 cell = load_cell(n)
+order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))
 ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean', verlet=verlet)
 O.run(warm, True)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
