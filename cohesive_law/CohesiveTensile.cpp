@@ -32,16 +32,28 @@ double massForCollision(Body::id_t id, Scene* scene)
 	return b->isDynamic() ? double(b->state->mass) : INFINITY;
 }
 
+CohesiveTensilePhys::Constants CohesiveTensilePhys::constantsBetween(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)
+{
+	Constants k;
+	k.kn              = (&a == &b) ? a.kn : 2 * a.kn * b.kn / (a.kn + b.kn);
+	k.ks              = math::min(a.ktOverKn, b.ktOverKn) * k.kn;
+	k.frictionCoeff   = math::min(a.frictionCoeff, b.frictionCoeff);
+	k.pullOff         = math::min(a.pullOff, b.pullOff);
+	const double mstar = cohesive_tensile::reduced_mass(m1, m2);
+	// Two fixed bodies never move relative to each other: no damping is needed (and m* is undefined).
+	k.zeta = std::isnan(mstar) ? 0.0 : cohesive_tensile::damping_from_restitution(math::min(a.restitution, b.restitution), k.kn, mstar);
+	return k;
+}
+
 shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)
 {
-	auto phys           = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
-	phys->kn            = (&a == &b) ? a.kn : 2 * a.kn * b.kn / (a.kn + b.kn);
-	phys->ks            = math::min(a.ktOverKn, b.ktOverKn) * phys->kn;
-	phys->frictionCoeff = math::min(a.frictionCoeff, b.frictionCoeff);
-	phys->pullOff       = math::min(a.pullOff, b.pullOff);
-	const double mstar  = cohesive_tensile::reduced_mass(m1, m2);
-	// Two fixed bodies never move relative to each other: no damping is needed (and m* is undefined).
-	phys->zeta = std::isnan(mstar) ? 0.0 : cohesive_tensile::damping_from_restitution(math::min(a.restitution, b.restitution), phys->kn, mstar);
+	const Constants k   = constantsBetween(a, b, m1, m2);
+	auto            phys = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
+	phys->kn            = k.kn;
+	phys->ks            = k.ks;
+	phys->frictionCoeff = k.frictionCoeff;
+	phys->pullOff       = k.pullOff;
+	phys->zeta          = k.zeta;
 	return phys;
 }
 

@@ -42,7 +42,12 @@ class CohesiveTensilePhys : public NormShearPhys {
 public:
 	virtual ~CohesiveTensilePhys() = default;
 	Real getKt() const { return ks; }
-	// The physics of a pair of these materials, masses m1 and m2 (INFINITY for a fixed body).
+	// The physics of a pair of these materials, masses m1 and m2 (INFINITY for a fixed body): its constants alone
+	// (for the lean path, which makes the object only when something may read it), or a new object holding them.
+	struct Constants {
+		double kn, ks, frictionCoeff, pullOff, zeta;
+	};
+	static Constants                       constantsBetween(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
 	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
 	// One step of the law (cohesive_tensile::contact_step), for Law2_ScGeom_CohesiveTensilePhys_Basic in space (D = 3)
 	// and DiskContactLoop in the plane (D = 2): overlap h > 0, normal n from 1 to 2, overlap rate half a step old,

@@ -112,7 +112,7 @@ void LeanState::followContainer(Scene* scene)
 		if (k >= n || container[k] != handles[k].I) {
 			const Interaction* I = handles[k].I.get();
 			away.emplace(I, Entry { pairs[k], contacts[k], outcomes[k], std::move(handles[k]) });
-			handles[k] = Handle { nullptr, nullptr, nullptr };
+			handles[k] = Handle { nullptr, nullptr, nullptr, -1 };
 		}
 	pairs.resize(n);
 	contacts.resize(n);
@@ -132,11 +132,12 @@ void LeanState::followContainer(Scene* scene)
 	}
 }
 
-void LeanState::writeContacts()
+void LeanState::writeContacts(Scene* scene)
 {
 	for (size_t i = 0; i < pairs.size(); i++) {
 		if (!pairs[i].dirty) continue;
 		pairs[i].dirty         = false;
+		if (!handles[i].geom) makeObjects(scene, i);
 		const Contact&       c = contacts[i];
 		const Outcome&       o = outcomes[i];
 		ScGeom&              g = *handles[i].geom;
@@ -180,32 +181,54 @@ void LeanState::addLoadsToForces(Scene* scene)
 #endif
 }
 
-void LeanState::makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny)
+void LeanState::makeReal(Scene* scene, size_t i)
 {
-	const Pair&    p  = pairs[i];
-	const Body*    b1 = Body::byId(p.id1, scene).get();
-	const Body*    b2 = Body::byId(p.id2, scene).get();
+	const Pair& p  = pairs[i];
+	const Body* b1 = Body::byId(p.id1, scene).get();
+	const Body* b2 = Body::byId(p.id2, scene).get();
 	lean_state_detail::checkDisk(*b1);
 	lean_state_detail::checkDisk(*b2);
-	const shared_ptr<Interaction>& I = handles[i].I;
-	auto                           g = shared_ptr<ScGeom>(new ScGeom);
-	g->radius1                       = r1;
-	g->radius2                       = r2;
-	g->normal                        = Vector3r(nx, ny, 0);
-	I->geom                          = g;
-	I->phys                          = CohesiveTensilePhys::between(
-                static_cast<const CohesiveTensileMat&>(*b1->material),
-                static_cast<const CohesiveTensileMat&>(*b2->material),
-                massForCollision(p.id1, scene),
-                massForCollision(p.id2, scene));
-	I->iterMadeReal = scene->iter;
-	const shared_ptr<Interaction> held = I; // loadContact replaces the handle it is read from
-	loadContact(i, held);
+	const CohesiveTensilePhys::Constants k = CohesiveTensilePhys::constantsBetween(static_cast<const CohesiveTensileMat&>(*b1->material),
+	                                                                               static_cast<const CohesiveTensileMat&>(*b2->material),
+	                                                                               massForCollision(p.id1, scene), massForCollision(p.id2, scene));
+	// what loadContact would read from a new CohesiveTensilePhys (between, and its defaults); the normal is the step's
+	Contact& c = contacts[i];
+	c.kn       = k.kn;
+	c.ks       = k.ks;
+	c.zeta     = k.zeta;
+	c.pullOff  = k.pullOff;
+	c.mu       = k.frictionCoeff;
+	c.prevHdot = NaN;
+	c.tx = c.ty = 0;
+	pairs[i].real      = true;
+	handles[i].geom    = nullptr;
+	handles[i].phys    = nullptr;
+	handles[i].madeReal = scene->iter;
+}
+
+// The objects makeReal left to the write-back, as Ig2_Sphere_Sphere_ScGeom and the Ip2 functor would have made them
+// (their values are then written from the entry)
+void LeanState::makeObjects(Scene* scene, size_t i)
+{
+	const Pair&                    p  = pairs[i];
+	const Body*                    b1 = Body::byId(p.id1, scene).get();
+	const Body*                    b2 = Body::byId(p.id2, scene).get();
+	const shared_ptr<Interaction>& I  = handles[i].I;
+	auto                           g  = shared_ptr<ScGeom>(new ScGeom);
+	g->radius1                        = disks[p.id1].radius;
+	g->radius2                        = disks[p.id2].radius;
+	auto phys = CohesiveTensilePhys::between(static_cast<const CohesiveTensileMat&>(*b1->material), static_cast<const CohesiveTensileMat&>(*b2->material),
+	                                         massForCollision(p.id1, scene), massForCollision(p.id2, scene));
+	handles[i].geom = g.get();
+	handles[i].phys = phys.get();
+	I->geom         = std::move(g);
+	I->phys         = std::move(phys);
+	I->iterMadeReal = handles[i].madeReal;
 }
 
 void LeanState::endContact(Scene* scene, size_t i)
 {
-	scene->interactions->requestErase(handles[i].I);
+	if (handles[i].geom || !pairs[i].real) scene->interactions->requestErase(handles[i].I); // a contact without objects is potential already
 	handles[i].geom   = nullptr;
 	handles[i].phys   = nullptr;
 	pairs[i].real     = false;
@@ -272,7 +295,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			if (wasReal) endContact(scene, i);
 			continue;
 		}
-		if (!wasReal) makeReal(scene, i, r1, r2, nx, ny);
+		if (!wasReal) makeReal(scene, i);
 		Contact& c = contacts[i];
 		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
 		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero

@@ -76,10 +76,14 @@ struct LeanState {
 	struct Outcome {
 		Real h, N, cx, cy, incx, incy;
 	};
+	// A contact that begins in the contact step gets its ScGeom and CohesiveTensilePhys only at the next write-back
+	// (writeContacts): one that ends before it never makes or frees them. Between write-backs its interaction looks
+	// potential to YADE; the collider keeps it all the same, since two disks in contact have overlapping boxes.
 	struct Handle {
 		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction
-		ScGeom*                 geom;
+		ScGeom*                 geom; // null for a potential contact, and for a real one not yet given its objects
 		CohesiveTensilePhys*    phys;
+		long                    madeReal; // the step it began, for Interaction::iterMadeReal
 	};
 	std::vector<Pair>    pairs;
 	std::vector<Contact> contacts;
@@ -112,8 +116,8 @@ struct LeanState {
 	}
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
-	// contacts and outcomes -> ScGeom and CohesiveTensilePhys
-	void writeContacts();
+	// contacts and outcomes -> ScGeom and CohesiveTensilePhys, made for the contacts that have none yet
+	void writeContacts(Scene* scene);
 	// loads -> scene->forces (once per step)
 	void addLoadsToForces(Scene* scene);
 
@@ -128,7 +132,8 @@ struct LeanState {
 private:
 	void loadContact(size_t i, const shared_ptr<Interaction>& I);
 	void refresh(size_t i);
-	void makeReal(Scene* scene, size_t i, Real r1, Real r2, Real nx, Real ny);
+	void makeReal(Scene* scene, size_t i);
+	void makeObjects(Scene* scene, size_t i);
 	void endContact(Scene* scene, size_t i);
 };
 

@@ -29,6 +29,13 @@ def test_lean_path_follows_stock_engines_step_by_step(scene, case, convert):
     assert r['dspin'] < 1e-6
     assert r['dori'] < 1e-8 and r['tilted'] >= 10  # orientations too, of disks turned about z and of disks tilted off it
     assert r['height'][0] == pytest.approx(r['height'][1], rel=1e-10)
+    # the contacts' objects, which the lean path makes only at a write-back: begun at the same step as on the stock
+    # path (but where the two paths' last bits put a first touch one step apart), the same constants and radii to
+    # rounding, the overlap and normal force as close as the positions
+    assert r['contacts_in_both'] >= 0.99 * r['contacts'][0]
+    assert r['made_real_differs'] <= 0.01 * r['contacts_in_both']
+    assert r['dconstants'] < 1e-12
+    assert r['doverlap'] < 1e-8 and r['dnormal'] < 1e-6
     if case == 'shear':  # the controller's stress, summed by the contact loop on the lean path
         assert r['dstress'] < 1e-8 * r['stress_yy']
 

@@ -79,7 +79,12 @@ def build(own_arrays):
         O.run(steps - steps // 2, True)
     ctrl = next(e for e in scene_engines() if isinstance(e, PlaneShearController))
     return {'bodies': [(b.state.pos, b.state.vel, b.state.angVel, b.state.ori, O.forces.f(b.id), O.forces.t(b.id)) for b in O.bodies],
-            'contacts': sorted((i.id1, i.id2, i.geom.penetrationDepth, i.phys.shearForce[0], i.phys.normalForce[1])
+            # every value the write-back gives a contact's objects, those it makes for the contacts begun since the last
+            # one included (prevHdot is NaN only on a contact not stepped yet)
+            'contacts': sorted((i.id1, i.id2, i.iterMadeReal, i.geom.refR1, i.geom.refR2, tuple(i.geom.normal), i.geom.penetrationDepth,
+                                tuple(i.geom.contactPoint), tuple(i.geom.shearInc), i.phys.kn, i.phys.ks, i.phys.zeta, i.phys.pullOff,
+                                i.phys.frictionCoeff, None if math.isnan(i.phys.prevHdot) else i.phys.prevHdot, i.phys.totalNormalForce,
+                                tuple(i.phys.shearForce), tuple(i.phys.normalForce))
                                for i in O.interactions if i.isReal),
             'stress': ctrl.stress, 'seen': list(seen), 'syncs': O.engines[0].syncs if own_arrays else None,
             'iter': O.iter}

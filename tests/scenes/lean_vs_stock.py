@@ -88,13 +88,21 @@ def build(lean, own_arrays=True):
     stress = scene_engines()[3].stress if case.startswith('shear') else Matrix3.Zero
     layers = next((e for e in scene_engines() if isinstance(e, LayerStressIntegrator)), None)
     layer_sums = list(layers.sxxIntegral) + list(layers.syyIntegral) + list(layers.sxyIntegral) if layers else [0.0]
-    return layer_sums, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
+    # each real contact's objects: the step it began, the radii, the physics' constants, the overlap and normal force
+    objects = {(i.id1, i.id2): (i.iterMadeReal, i.geom.refR1, i.geom.refR2, i.phys.kn, i.phys.ks, i.phys.zeta, i.phys.pullOff,
+                                i.phys.frictionCoeff, i.geom.penetrationDepth, i.phys.totalNormalForce) for i in O.interactions if i.isReal}
+    return layer_sums, objects, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
             sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
             next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
 
 
 # compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
-(stock_layers, stock), (lean_layers, lean) = (build(True, own_arrays=False) if p.get('compare') == 'flat' else build(False)), build(True)
+(stock_layers, stock_objects, stock), (lean_layers, lean_objects, lean) = (build(True, own_arrays=False) if p.get('compare') == 'flat' else build(False)), build(True)
+both = stock_objects.keys() & lean_objects.keys()
+made_real_differs = sum(1 for k in both if stock_objects[k][0] != lean_objects[k][0])
+dconstants = max(abs(a - b) / max(abs(a), 1e-300) for k in both for a, b in zip(stock_objects[k][1:8], lean_objects[k][1:8]))
+doverlap = max(abs(stock_objects[k][8] - lean_objects[k][8]) for k in both)
+dnormal = max(abs(stock_objects[k][9] - lean_objects[k][9]) for k in both)
 dpos = max((a[0] - b[0]).norm() for a, b in zip(stock[0], lean[0]))
 dvel = max((a[1] - b[1]).norm() for a, b in zip(stock[0], lean[0]))
 dspin = max((a[2] - b[2]).norm() for a, b in zip(stock[0], lean[0]))
@@ -114,4 +122,5 @@ print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax'
                               'contacts': [stock[2], lean[2]],
                               'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
                               'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]],
-                              'sorts': [stock[5], lean[5]]}))
+                              'sorts': [stock[5], lean[5]], 'contacts_in_both': len(both), 'made_real_differs': made_real_differs,
+                              'dconstants': dconstants, 'doverlap': doverlap, 'dnormal': dnormal}))
