@@ -187,11 +187,39 @@ def figure(runs, out_dir, I_values=(0.025, 0.1)):
     return save(fig, out_dir, 'collapse_mu_nu')
 
 
+def kappa_slopes_figure(runs, out_dir, I_values=(0.025, 0.1, 0.2)):
+    """d ln mu*/d ln kappa against eta (kappa_slopes), one panel per I with data, a marker per pair of stiffnesses:
+    a single power eta / kappa^alpha would put them on one curve, -alpha d ln mu*/d ln eta."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from analysis.figures import save
+    slopes = {I: kappa_slopes(points_at(runs, I)) for I in I_values}
+    slopes = {I: rows for I, rows in slopes.items() if rows}
+    if not slopes:
+        return None
+    fig, axes = plt.subplots(1, len(slopes), figsize=(4.5 * len(slopes), 3.6), squeeze=False, sharey=True)
+    spans = sorted({(r['from'], r['to']) for rows in slopes.values() for r in rows})
+    markers = dict(zip(spans, 'osD^v<>ph*'))
+    colours = {span: plt.get_cmap('tab10')(i % 10) for i, span in enumerate(spans)}  # the same pair alike in every panel
+    for ax, (I, rows) in zip(axes[0], slopes.items()):
+        for span in spans:
+            sel = [r for r in rows if (r['from'], r['to']) == span]
+            if sel:
+                ax.errorbar([r['eta'] for r in sel], [r['slope'] for r in sel], yerr=[r['err'] for r in sel],
+                            fmt=markers.get(span, 'o'), color=colours[span], capsize=2, label=f'κ = {span[0]:g} → {span[1]:g}')
+        ax.axhline(0, color='grey', lw=0.5)
+        ax.set(xlabel='η', title=f'I = {I:g}')
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel('d ln μ* / d ln κ')
+    return save(fig, out_dir, 'kappa_slopes')
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('root')
     ap.add_argument('--out')
-    ap.add_argument('--figure', help='directory for collapse_mu_nu.png/pdf')
+    ap.add_argument('--figure', help='directory for collapse_mu_nu.png/pdf and kappa_slopes.png/pdf')
     args = ap.parse_args(argv)
     runs = combine_replicas(load_runs(args.root))
     if not runs:
@@ -209,6 +237,7 @@ def main(argv=None):
         atomic_write_text(args.out, json.dumps({str(k): v for k, v in res.items()}, indent=2) + '\n')
     if args.figure:
         print(figure(runs, args.figure))
+        print(kappa_slopes_figure(runs, args.figure))
 
 
 if __name__ == '__main__':

@@ -71,3 +71,13 @@ def test_kappa_slopes_recover_the_power_of_kappa_and_skip_stiffnesses_too_close(
     assert [round(r['slope'], 12) for r in rows] == [-0.05, -0.2, -0.2]
     m1, m2 = 0.4, 0.4 * 10 ** -0.05
     assert abs(rows[0]['err'] - np.hypot(0.004 / m1, 0.004 / m2) / np.log(10)) < 1e-12
+
+
+def test_kappa_slopes_figure_draws_the_slopes_of_the_synthetic_points(tmp_path):
+    """One panel at I = 0.1 from the synthetic points (three stiffness pairs), written as png and pdf; none without
+    two stiffnesses far enough apart."""
+    from analysis.collapse import kappa_slopes_figure
+    path = kappa_slopes_figure(synthetic(0.5, np.random.default_rng(2)), tmp_path)
+    assert path == tmp_path / 'kappa_slopes.png' and path.stat().st_size > 1000 and (tmp_path / 'kappa_slopes.pdf').exists()
+    one_kappa = [r for r in synthetic(0.5, np.random.default_rng(2)) if r['params']['kappa'] == 1e4]
+    assert kappa_slopes_figure(one_kappa, tmp_path / 'none') is None
