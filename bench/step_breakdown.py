@@ -20,6 +20,10 @@ n = int(sys.argv[1])
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 4000
 warm = int(sys.argv[3]) if len(sys.argv) > 3 else 4000
 verlet = float(sys.argv[4]) if len(sys.argv) > 4 else 0.1
+for name, value, ok, allowed in (('STEPS', steps, steps >= 1, '>= 1'), ('WARM', warm, warm >= 0, '>= 0'),
+                                 ('VERLET', verlet, verlet > 0, '> 0')):
+    if not ok:
+        raise SystemExit(f'{name} = {value}: allowed {allowed}')
 cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))  # as bench/shear_throughput.py
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean=True, own_arrays=True, verlet=verlet)
