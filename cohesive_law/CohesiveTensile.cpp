@@ -45,10 +45,9 @@ CohesiveTensilePhys::Constants CohesiveTensilePhys::constantsBetween(const Cohes
 	return k;
 }
 
-shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)
+shared_ptr<CohesiveTensilePhys> CohesiveTensilePhys::withConstants(const Constants& k)
 {
-	const Constants k   = constantsBetween(a, b, m1, m2);
-	auto            phys = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
+	auto phys           = shared_ptr<CohesiveTensilePhys>(new CohesiveTensilePhys);
 	phys->kn            = k.kn;
 	phys->ks            = k.ks;
 	phys->frictionCoeff = k.frictionCoeff;

@@ -48,7 +48,11 @@ public:
 		double kn, ks, frictionCoeff, pullOff, zeta;
 	};
 	static Constants                       constantsBetween(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
-	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2);
+	static shared_ptr<CohesiveTensilePhys> withConstants(const Constants& k);
+	static shared_ptr<CohesiveTensilePhys> between(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)
+	{
+		return withConstants(constantsBetween(a, b, m1, m2));
+	}
 	// One step of the law (cohesive_tensile::contact_step), for Law2_ScGeom_CohesiveTensilePhys_Basic in space (D = 3)
 	// and DiskContactLoop in the plane (D = 2): overlap h > 0, normal n from 1 to 2, overlap rate half a step old,
 	// shear displacement increment inc, and T, the elastic tangential force rotated with the contact, which becomes

@@ -13,7 +13,7 @@ void DiskContactLoop::action()
 	state.readContacts(scene);
 	LeanState::StressSums sums;
 	state.contactStep(scene, extrapolateRate, sumStress, sums);
-	state.writeContacts(scene);
+	state.writeContacts();
 	state.addLoadsToForces(scene);
 	if (sumStress) setStressSums(sums, scene->iter);
 }

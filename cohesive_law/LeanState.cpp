@@ -132,12 +132,12 @@ void LeanState::followContainer(Scene* scene)
 	}
 }
 
-void LeanState::writeContacts(Scene* scene)
+void LeanState::writeContacts()
 {
 	for (size_t i = 0; i < pairs.size(); i++) {
 		if (!pairs[i].dirty) continue;
 		pairs[i].dirty         = false;
-		if (!handles[i].geom) makeObjects(scene, i);
+		if (!handles[i].geom) makeObjects(i);
 		const Contact&       c = contacts[i];
 		const Outcome&       o = outcomes[i];
 		ScGeom&              g = *handles[i].geom;
@@ -206,19 +206,17 @@ void LeanState::makeReal(Scene* scene, size_t i)
 	handles[i].madeReal = scene->iter;
 }
 
-// The objects makeReal left to the write-back, as Ig2_Sphere_Sphere_ScGeom and the Ip2 functor would have made them
-// (their values are then written from the entry)
-void LeanState::makeObjects(Scene* scene, size_t i)
+// The objects makeReal left to the write-back, as Ig2_Sphere_Sphere_ScGeom and the Ip2 functor would have made them:
+// the physics from the constants makeReal put in the entry (between's), the rest then written from the entry
+void LeanState::makeObjects(size_t i)
 {
 	const Pair&                    p  = pairs[i];
-	const Body*                    b1 = Body::byId(p.id1, scene).get();
-	const Body*                    b2 = Body::byId(p.id2, scene).get();
+	const Contact&                 c  = contacts[i];
 	const shared_ptr<Interaction>& I  = handles[i].I;
 	auto                           g  = shared_ptr<ScGeom>(new ScGeom);
 	g->radius1                        = disks[p.id1].radius;
 	g->radius2                        = disks[p.id2].radius;
-	auto phys = CohesiveTensilePhys::between(static_cast<const CohesiveTensileMat&>(*b1->material), static_cast<const CohesiveTensileMat&>(*b2->material),
-	                                         massForCollision(p.id1, scene), massForCollision(p.id2, scene));
+	auto phys = CohesiveTensilePhys::withConstants({ c.kn, c.ks, c.mu, c.pullOff, c.zeta });
 	handles[i].geom = g.get();
 	handles[i].phys = phys.get();
 	I->geom         = std::move(g);

@@ -117,7 +117,7 @@ struct LeanState {
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
 	// contacts and outcomes -> ScGeom and CohesiveTensilePhys, made for the contacts that have none yet
-	void writeContacts(Scene* scene);
+	void writeContacts();
 	// loads -> scene->forces (once per step)
 	void addLoadsToForces(Scene* scene);
 
@@ -133,7 +133,7 @@ private:
 	void loadContact(size_t i, const shared_ptr<Interaction>& I);
 	void refresh(size_t i);
 	void makeReal(Scene* scene, size_t i);
-	void makeObjects(Scene* scene, size_t i);
+	void makeObjects(size_t i);
 	void endContact(Scene* scene, size_t i);
 };
 

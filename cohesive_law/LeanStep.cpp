@@ -40,7 +40,7 @@ void LeanStep::readAll()
 void LeanStep::writeAll()
 {
 	state.writeBodies(scene);
-	state.writeContacts(scene);
+	state.writeContacts();
 	if (forcesResetDue) { // the reset ForceResetter left to this point (below)
 		scene->forces.reset(scene->iter);
 		forcesResetDue = false;
