@@ -92,7 +92,7 @@ def build(lean, own_arrays=True):
     objects = {(i.id1, i.id2): (i.iterMadeReal, i.geom.refR1, i.geom.refR2, i.phys.kn, i.phys.ks, i.phys.zeta, i.phys.pullOff,
                                 i.phys.frictionCoeff, i.geom.penetrationDepth, i.phys.totalNormalForce) for i in O.interactions if i.isReal}
     return layer_sums, objects, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
-            sum(1 for i in O.interactions if i.isReal), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
+            len(objects), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
             next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
 
 
