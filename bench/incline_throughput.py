@@ -11,7 +11,7 @@ from yade import O
 from yade.wrapper import InsertionSortCollider, LayerStressIntegrator
 
 from bench.dense_lattice import CELLS
-from contact_engines import lean_engines, scene_engines, set_engines
+from contact_engines import COLLIDER_TARGET_INTERV, lean_engines, scene_engines, set_engines
 
 INCLINE_STATE = CELLS / 'incline_Bo50_theta25_H30_L40' / 'state.yade.gz'
 
@@ -26,6 +26,7 @@ engines = lean_engines(scene_engines())
 for e in engines:
     if isinstance(e, InsertionSortCollider):
         e.verletDist = -verlet  # negative: in units of the smallest radius, as contact_engines sets it
+        e.targetInterv = COLLIDER_TARGET_INTERV  # the scenes' setting, whichever revision saved the state
     if isinstance(e, LayerStressIntegrator):
         e.every = stress_every
 set_engines(engines)

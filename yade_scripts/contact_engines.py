@@ -27,6 +27,13 @@ def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress
                            [Law2_ScGeom_CohesiveTensilePhys_Basic(extrapolateRate=extrapolate_rate)], label=label)
 
 
+# Every box swept by the full verletDist (InsertionSortCollider.targetInterv <= 0). YADE's default, 100, sizes each
+# body's sweep by its own displacement in the lab frame: in a sheared cell a body near y = 0 barely moves there, yet
+# its displacement relative to the mean flow is what DiskNewtonIntegrator tests, so its small box ran the collider
+# every 100-160 steps whatever verletDist (results/throughput_target_interv.md)
+COLLIDER_TARGET_INTERV = -1
+
+
 def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False, sort_period=1000):
     """ForceResetter, collider, contact loop, any extra engines (before integration), Newton without damping.
     sort_period: steps between two sorts of the interactions into spatial order (SpatiallyOrderedCollider; 0: never),
@@ -35,7 +42,8 @@ def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=Tru
         raise ValueError(f'sort_period = {sort_period!r} is out of range: must be an integer >= 0 (0: never sort)')
     newton = DiskNewtonIntegrator if lean else NewtonIntegrator
     return [ForceResetter(),
-            SpatiallyOrderedCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, sortPeriod=sort_period, label='collider'),
+            SpatiallyOrderedCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, targetInterv=COLLIDER_TARGET_INTERV,
+                                     sortPeriod=sort_period, label='collider'),
             contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
             newton(damping=0, gravity=Vector3(*gravity), label='newton')]

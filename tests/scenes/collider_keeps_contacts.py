@@ -82,5 +82,6 @@ collider = next(e for e in scene_engines() if isinstance(e, InsertionSortCollide
 tilts = found.pop('tilts')
 flips = sum(1 for a, b in zip(tilts, tilts[1:]) if abs(b - a) > 0.25 * O.cell.hSize[0, 0])
 print('RESULT ' + json.dumps({**found, 'collider_runs': collider.execCount, 'flips': flips, 'sorts': collider.sorts,
-                              'vmax': max(b.state.vel.norm() for b in O.bodies),
+                              'vmax': max(b.state.vel.norm() for b in O.bodies), 'verlet': collider.verletDist,
+                              'sweeps': [min(b.bound.sweepLength for b in O.bodies), max(b.bound.sweepLength for b in O.bodies)],
                               'height_range': [min(O.cell.hSize[1, 1], side * spacing), max(O.cell.hSize[1, 1], side * spacing)]}))
