@@ -44,9 +44,19 @@ def runs(tmp_path_factory):
 
 
 def test_sheared_cell_holds_pressure_and_stress_is_symmetric(runs):
-    summary, _ = runs(0.1, 0, 15, 3)
+    summary, series = runs(0.1, 0, 15, 3)
     s = summary['stress_time_mean']
-    assert s['syy'] == pytest.approx(1.0, abs=0.01)       # <sigma_yy> = P to 1 %
+    # the controller, dH/dt = (sigma_yy - P) L / gp, integrated over the steady window: <sigma_yy> - P is exactly
+    # gp (H_end - H_start) / (L T), the height's net change (measured: equal to 1.6e-6; a wrong sign or factor in the
+    # controller, or a stress it does not use, breaks it)
+    window = np.nonzero(series['strain'] >= summary['steady_window']['from_strain'])[0]
+    i, j = window[0], window[-1]
+    gp = summary['params']['gp'] * np.sqrt(summary['params']['kappa'])  # gp / sqrt(m kn), with m = P = d = 1
+    T = series['time'][j] - series['time'][i]
+    assert s['syy'] - 1.0 == pytest.approx(gp * (series['H'][j] - series['H'][i]) / (series['L'][i] * T), abs=1e-4)
+    # and that change is small: <sigma_yy> = P to 3 % at n = 200 over 12 strain units (measured 0.988 and 0.99x: the
+    # cell still compacts by ~1 % of H over the window, which is all the deviation)
+    assert s['syy'] == pytest.approx(1.0, abs=0.03)
     assert s['sxy'] == pytest.approx(s['syx'], rel=1e-2)   # no net torque on average
 
 
