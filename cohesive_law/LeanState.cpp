@@ -183,14 +183,13 @@ void LeanState::addLoadsToForces(Scene* scene)
 
 void LeanState::makeReal(Scene* scene, size_t i)
 {
-	const Pair& p  = pairs[i];
-	const Body* b1 = Body::byId(p.id1, scene).get();
-	const Body* b2 = Body::byId(p.id2, scene).get();
-	lean_state_detail::checkDisk(*b1);
-	lean_state_detail::checkDisk(*b2);
-	const CohesiveTensilePhys::Constants k = CohesiveTensilePhys::constantsBetween(static_cast<const CohesiveTensileMat&>(*b1->material),
-	                                                                               static_cast<const CohesiveTensileMat&>(*b2->material),
-	                                                                               massForCollision(p.id1, scene), massForCollision(p.id2, scene));
+	const Pair& p = pairs[i];
+	checkDisk(p.id1);
+	checkDisk(p.id2);
+	// as massForCollision: a body that is not dynamic has an infinite mass (disks hold 0 for it)
+	const auto mass = [this](Body::id_t id) { return motion[id].dynamic ? double(disks[id].mass) : INFINITY; };
+	const CohesiveTensilePhys::Constants k
+	        = CohesiveTensilePhys::constantsBetween(*parts[p.id1].cohesive, *parts[p.id2].cohesive, mass(p.id1), mass(p.id2));
 	// what loadContact would read from a new CohesiveTensilePhys (between, and its defaults); the normal is the step's
 	Contact& c = contacts[i];
 	c.kn       = k.kn;
@@ -204,6 +203,12 @@ void LeanState::makeReal(Scene* scene, size_t i)
 	handles[i].geom    = nullptr;
 	handles[i].phys    = nullptr;
 	handles[i].madeReal = scene->iter;
+}
+
+void LeanState::checkDisk(Body::id_t id) const
+{
+	const Parts& q = parts[id];
+	lean_state_detail::checkDisk(id, q.sphere, q.cohesive, motion[id].z);
 }
 
 // The objects makeReal left to the write-back, as Ig2_Sphere_Sphere_ScGeom and the Ip2 functor would have made them:

@@ -92,6 +92,15 @@ struct LeanState {
 	std::vector<Handle>  handles;
 
 	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat
+	// what a contact that begins needs of its bodies beyond disks and motion, by id, read with them (readBodies), so
+	// that makeReal reads no Body, Shape, Material or State object (its first read of a Body was 1.4 % of a step at
+	// n = 16 000, perf)
+	struct Parts {
+		shared_ptr<Material>      material; // held, so that a replaced material's address is never its successor's
+		const CohesiveTensileMat* cohesive = nullptr; // material as a CohesiveTensileMat (cast when material changed)
+		bool                      sphere   = false;
+	};
+	std::vector<Parts> parts;
 	long   firstBoxIter  = -1; // Bound::lastUpdateIter of the first body with a box, when the bodies were read
 	Real   boxHalfWidthMax = 0; // the largest half-width of a box along any axis, without its sweep, when they were read
 
@@ -133,6 +142,7 @@ private:
 	void loadContact(size_t i, const shared_ptr<Interaction>& I);
 	void refresh(size_t i);
 	void makeReal(Scene* scene, size_t i);
+	void checkDisk(Body::id_t id) const; // lean_state_detail::checkDisk from parts and motion
 	void makeObjects(size_t i);
 	void endContact(Scene* scene, size_t i);
 };
@@ -140,18 +150,17 @@ private:
 // The passes over YADE's objects, inline (always: their prefetches must reach the code of the engines that call them,
 // where tests/test_lean_path.py looks for them in the built plugin)
 namespace lean_state_detail {
+	inline void checkDisk(Body::id_t id, bool sphere, bool cohesive, Real z)
+	{
+		if (!sphere || !cohesive)
+			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id)
+			                         + " is not a Sphere of CohesiveTensileMat; use InteractionLoop for other bodies.");
+		if (z != 0) throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id) + " is out of the plane z = 0.");
+	}
 	inline void checkDisk(const Body& b)
 	{
-		if (!dynamic_cast<const Sphere*>(b.shape.get()) || !dynamic_cast<const CohesiveTensileMat*>(b.material.get()))
-			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(b.getId())
-			                         + " is not a Sphere of CohesiveTensileMat; use InteractionLoop for other bodies.");
-		if (b.state->pos[2] != 0)
-			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(b.getId()) + " is out of the plane z = 0.");
-	}
-	inline Real radiusOf(const Body& b)
-	{
-		const auto* s = dynamic_cast<const Sphere*>(b.shape.get());
-		return s ? s->radius : 0; // the integrator alone moves other shapes too (the contact loop checks them)
+		checkDisk(b.getId(), dynamic_cast<const Sphere*>(b.shape.get()), dynamic_cast<const CohesiveTensileMat*>(b.material.get()),
+		          b.state->pos[2]);
 	}
 }
 
@@ -166,6 +175,7 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 	}
 	disks.resize(n);
 	motion.resize(n);
+	parts.resize(n);
 	firstBoxIter = -1;
 	bool first   = true;
 	for (size_t id = 0; id < n; id++) {
@@ -173,12 +183,21 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		const Body* b = bodies[id].get();
 		if (!b) {
 			disks[id] = Disk { 0, 0, 0, 0, 0, -1, 0, 0 };
+			parts[id] = Parts {};
 			continue;
 		}
 		const State&    st  = *b->state;
 		const Vector3r& pos = st.se3.position; // st.pos, without the load of the reference (prefetch_bodies.h)
 		const bool      dynamic = b->isDynamic();
-		disks[id] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], lean_state_detail::radiusOf(*b), dynamic ? st.mass : 0,
+		const auto*     sphere  = dynamic_cast<const Sphere*>(b->shape.get());
+		Parts&          q       = parts[id];
+		q.sphere                = sphere;
+		if (q.material != b->material) {
+			q.material = b->material;
+			q.cohesive = dynamic_cast<const CohesiveTensileMat*>(b->material.get());
+		}
+		// radius 0 for another shape: the integrator alone moves other shapes too (the contact loop refuses them)
+		disks[id] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], sphere ? sphere->radius : 0, dynamic ? st.mass : 0,
 			           st.inertia[2] };
 		Motion& m           = motion[id];
 		m.z                 = pos[2];

@@ -70,6 +70,7 @@ def test_lean_path_refuses_what_it_does_not_integrate(scene):
     assert 'out of the plane z = 0' in r['off_plane']
     assert 'damping must be 0' in r['damping']
     assert 'not a Sphere' in r['clump'] or 'clumps are not supported' in r['clump']  # the clump's own body, or its members
+    assert 'body #1 is not a Sphere of CohesiveTensileMat' in r['material_swapped']  # at its new contact with #2
     assert r['disks'] is None
 
 

@@ -1,10 +1,11 @@
 # What the lean 2D path refuses, each with the message it raises: a sphere free to move in z, a body
-# off the plane z = 0, numerical damping, a clump. Prints RESULT {case: message or None}.
+# off the plane z = 0, numerical damping, a clump, a disk whose material was swapped from Python after contacts had
+# checked it (at its next new contact). Prints RESULT {case: message or None}.
 import json
 
 from yade import O
 from yade.minieigenHP import Vector3
-from yade.wrapper import CohesiveTensileMat
+from yade.wrapper import CohesiveTensileMat, FrictMat
 
 from contact_engines import cohesive_engines
 from disks import disk
@@ -19,6 +20,8 @@ def attempt(case):
     if case == 'off_plane':
         b.state.pos = Vector3(0.99, 0, 0.1)
     O.bodies.append([a, b])
+    if case == 'material_swapped':
+        O.bodies.append(disk((5, 0), 0.5, mat))  # apart at first
     if case == 'clump':
         O.bodies.clump([0, 1])
     O.engines = cohesive_engines()
@@ -28,9 +31,14 @@ def attempt(case):
     try:
         for _ in range(5):  # one step at a time: O.run right after an engine raised could return at once (seen under load)
             O.step()
+        if case == 'material_swapped':  # b was checked at its contact with a; now another material, and a new contact
+            O.bodies[1].material = FrictMat()
+            O.bodies[2].state.pos = Vector3(1.98, 0, 0)
+            for _ in range(5):
+                O.step()
     except RuntimeError as err:
         return str(err)
     return None
 
 
-print('RESULT ' + json.dumps({c: attempt(c) for c in ('free_in_z', 'off_plane', 'damping', 'clump', 'disks')}))
+print('RESULT ' + json.dumps({c: attempt(c) for c in ('free_in_z', 'off_plane', 'damping', 'clump', 'material_swapped', 'disks')}))
