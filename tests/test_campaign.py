@@ -65,7 +65,14 @@ def test_quick_cohesionless_law_agrees_with_the_n1000_campaign_and_cohesion_rais
     mu_s, err = law[0]['mu_s'], law[0]['mu_s_err']
     # n = 200 over 3 strain units: agreement within 3 combined standard errors
     assert abs(mu_s - MU_S_N1000) < 3 * (err ** 2 + MU_S_N1000_ERR ** 2) ** 0.5, (mu_s, err)
-    assert law[30]['mu_s'] > law[0]['mu_s'] + 2 * (law[30]['mu_s_err'] ** 2 + err ** 2) ** 0.5
+    # cohesion raises friction, at each rate (not through the fit's intercept: at n = 200 a point may band and leave
+    # eta = 30 two points, whose extrapolation to I = 0 carried an error of 0.5 in one realization)
+    points = {(float(r['eta']), float(r['I'])): r for r in csv.DictReader(open(results / 'points.csv')) if r['steady'] == '1'}
+    rates = sorted(I for eta, I in points if eta == 30 and (0, I) in points)
+    assert len(rates) >= 2, sorted(points)
+    for I in rates:
+        c, d = points[30, I], points[0, I]
+        assert float(c['mu']) > float(d['mu']) + 3 * (float(c['mu_err']) ** 2 + float(d['mu_err']) ** 2) ** 0.5, (I, c['mu'], d['mu'])
     assert law[30]['nu_max'] < law[0]['nu_max'] - 0.05  # cohesion loosens the packing
 
 
