@@ -2,7 +2,9 @@
 # Two builds side by side: bench/step_breakdown.py from tree BASE and tree NEW (each with its plugin built), alternately
 # first, for each n, R repeats; prints one line per run and the medians of BASE / NEW per n (> 1: NEW is faster).
 # Usage: bench/ab_step_breakdown.sh BASE NEW [R=6] [N="16000 1000"] [STEPS=3000] [WARM=3000]
-# (a clone of HEAD for BASE: git clone . /tmp/base && make -C /tmp/base plugin; the host's load falls on both alike)
+# (a clone of HEAD for BASE: git clone . /tmp/base && make -C /tmp/base plugin; the host's load falls on both alike.
+# STEPS=3000 times 0.2 s at n = 1000, where two series' medians came out 1.11 and 1.03: time n = 1000 apart with
+# STEPS=30000, e.g. bench/ab_step_breakdown.sh BASE NEW 8 1000 30000 3000)
 set -euo pipefail
 base=$(realpath "$1"); new=$(realpath "$2"); R=${3:-6}; N=${4:-"16000 1000"}; STEPS=${5:-3000}; WARM=${6:-3000}
 for t in "$base" "$new"; do
