@@ -180,7 +180,7 @@ CAMPAIGN_POINTS := $(call grid,1e4,0 10 30,0.3 0.2 0.1 0.05 0.025 0.01) $(call g
   $(call grid,3e4 9e4,30,0.1 0.025) $(call grid,1e3,0 10,0.2 0.1 0.025) \
   $(call grid,1e4,50 70,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,50 70,0.2 0.1 0.025) $(call grid,1e6,10 30,0.1) \
   $(call grid,1.4e5,30,0.1 0.025) $(call grid,1e6,70,0.1) $(call grid,2e5,30,0.1) $(call grid,1e6,10 30 70,0.2) \
-  $(call grid,1e6,50,0.1 0.2) $(call grid,1e6,10 70 30 50,0.025) $(call grid,1e6,0,0.1)
+  $(call grid,1e6,50,0.1 0.2) $(call grid,1e6,10 70 30 50,0.025) $(call grid,1e6,0,0.1 0.2 0.025)
 # (eta / kappa^alpha, which collapsed the first points at I = 0.1, equal to that of eta = 10, kappa = 1e4 at eta = 70
 # and 30: the points that can falsify it, results/campaign.md; then kappa = 1e6 at I = 0.2, the fall of mu* with kappa
 # at a second I; then eta = 50 at kappa = 1e6, how that fall grows with eta; then kappa = 1e6 at I = 0.025, that fall
