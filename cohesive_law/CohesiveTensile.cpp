@@ -29,7 +29,7 @@ void CohesiveTensileMat::validate() const
 double massForCollision(Body::id_t id, Scene* scene)
 {
 	const shared_ptr<Body>& b = Body::byId(id, scene);
-	return b->isDynamic() ? double(b->state->mass) : INFINITY;
+	return massForCollision(b->isDynamic(), double(b->state->mass));
 }
 
 CohesiveTensilePhys::Constants CohesiveTensilePhys::constantsBetween(const CohesiveTensileMat& a, const CohesiveTensileMat& b, double m1, double m2)

@@ -4,6 +4,8 @@
 
 #include "cohesive_tensile_kernel.h"
 
+#include <cmath>
+
 #include <core/Dispatching.hpp>
 #include <core/Material.hpp>
 #include <lib/high-precision/Constants.hpp>
@@ -128,5 +130,7 @@ REGISTER_SERIALIZABLE(Law2_ScGeom_CohesiveTensilePhys_Basic);
 
 // Mass of a body for the reduced mass of a contact; a non-dynamic body counts as infinite.
 double massForCollision(Body::id_t id, Scene* scene);
+// its rule, for a body's mass and whether it is dynamic (the lean path has both in its arrays)
+inline double massForCollision(bool dynamic, double mass) { return dynamic ? mass : INFINITY; }
 
 } // namespace yade

@@ -186,8 +186,7 @@ void LeanState::makeReal(Scene* scene, size_t i)
 	const Pair& p = pairs[i];
 	checkDisk(p.id1);
 	checkDisk(p.id2);
-	// as massForCollision: a body that is not dynamic has an infinite mass (disks hold 0 for it)
-	const auto mass = [this](Body::id_t id) { return motion[id].dynamic ? double(disks[id].mass) : INFINITY; };
+	const auto mass = [this](Body::id_t id) { return massForCollision(motion[id].dynamic, double(disks[id].mass)); };
 	const CohesiveTensilePhys::Constants k
 	        = CohesiveTensilePhys::constantsBetween(*parts[p.id1].cohesive, *parts[p.id2].cohesive, mass(p.id1), mass(p.id2));
 	// what loadContact would read from a new CohesiveTensilePhys (between, and its defaults); the normal is the step's
