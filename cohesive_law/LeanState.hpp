@@ -157,22 +157,14 @@ namespace lean_state_detail {
 			                         + " is not a Sphere of CohesiveTensileMat; use InteractionLoop for other bodies.");
 		if (z != 0) throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id) + " is out of the plane z = 0.");
 	}
-	inline void checkDisk(const Body& b)
-	{
-		checkDisk(b.getId(), dynamic_cast<const Sphere*>(b.shape.get()), dynamic_cast<const CohesiveTensileMat*>(b.material.get()),
-		          b.state->pos[2]);
-	}
 }
 
 inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 {
 	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
 	const size_t                         n      = bodies.size();
-	if (disksOnly && n != checkedBodies) { // every body once (the casts below are static), then each new contact
-		for (const auto& b : bodies)
-			if (b) lean_state_detail::checkDisk(*b);
-		checkedBodies = n;
-	}
+	// with disksOnly, every body checked once, from the parts read below (then each new contact: makeReal)
+	const bool check = disksOnly && n != checkedBodies;
 	disks.resize(n);
 	motion.resize(n);
 	parts.resize(n);
@@ -196,6 +188,7 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 			q.material = b->material;
 			q.cohesive = dynamic_cast<const CohesiveTensileMat*>(b->material.get());
 		}
+		if (check) lean_state_detail::checkDisk(Body::id_t(id), q.sphere, q.cohesive, pos[2]);
 		// radius 0 for another shape: the integrator alone moves other shapes too (the contact loop refuses them)
 		disks[id] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], sphere ? sphere->radius : 0, dynamic ? st.mass : 0,
 			           st.inertia[2] };
@@ -212,6 +205,7 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 			first = false;
 		}
 	}
+	if (check) checkedBodies = n;
 }
 
 inline void LeanState::readContacts(Scene* scene)
