@@ -1,10 +1,17 @@
 #include "DiskContactLoop.hpp"
 
+#include "require_range.h"
+
 #include <core/Scene.hpp>
 
 namespace yade {
 
 YADE_PLUGIN((DiskContactLoop));
+
+void DiskContactLoop::validate() const
+{
+	cohesive_tensile::require_range(reorderPeriod >= 0, "DiskContactLoop", "reorderPeriod", double(reorderPeriod), ">= 0 (0: the ids' order)");
+}
 
 void DiskContactLoop::action()
 {
@@ -12,10 +19,9 @@ void DiskContactLoop::action()
 	state.readBodies(scene, true);
 	state.readContacts(scene);
 	LeanState::StressSums sums;
-	state.contactStep(scene, extrapolateRate, sumStress, sums);
+	step(state, sums);
 	state.writeContacts();
 	state.addLoadsToForces(scene);
-	if (sumStress) setStressSums(sums, scene->iter);
 }
 
 } // namespace yade

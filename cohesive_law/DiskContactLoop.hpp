@@ -18,6 +18,8 @@ namespace yade {
 class DiskContactLoop : public GlobalEngine {
 public:
 	void action() override;
+	void validate() const; // std::invalid_argument (Python: ValueError) naming the attribute and its range
+	void postLoad(DiskContactLoop&) { validate(); }
 
 	// the arrays the step works on, read from and written back to YADE's objects every step when this engine runs on
 	// its own; inside a LeanStep they are the step's (LeanState.hpp)
@@ -37,6 +39,8 @@ public:
 		((Matrix3r, contactStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_c f_2 \\otimes \\ell_{12}$ over this step's contacts (force on body 2, branch from 1 to 2 across the periodic cell), not divided by the area."))
 		((Matrix3r, kineticStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_i m_i v'_i \\otimes v'_i$ over the dynamic bodies, $v'$ relative to the mean flow about the centre of mass (as :yref:`PlaneShearController`), periodic cells only; not divided by the area."))
 		((long, stressIter, -1, Attr::readonly, "The step at which the stress sums were last made (with ``sumStress``)."))
+		((long, reorderPeriod, 1000, , "Every this many steps (at the steps that are multiples of it) the disks' arrays are put in the order the contacts first meet them, so that a contact's disks are near the previous contact's in memory as well as in space (as LAMMPS's ``atom_modify sort``); 0: in the order of the bodies' ids. Only the order of sums changes (round-off): the kinetic stress is summed in the arrays' order."))
+		((long, slotsMoved, 0, Attr::readonly, "How many disks the arrays hold out of the ids' order, since their last reordering (diagnostics)."))
 	);
 	// the stress sums of a contact step, made by this engine or by a LeanStep on its behalf
 	void setStressSums(const LeanState::StressSums& sums, long iter)
@@ -44,6 +48,14 @@ public:
 		contactStressSum = sums.contact;
 		kineticStressSum = sums.kinetic;
 		stressIter       = iter;
+	}
+	// the contact step, on its own arrays or a LeanStep's
+	void step(LeanState& arrays, LeanState::StressSums& sums)
+	{
+		validate();
+		arrays.contactStep(scene, extrapolateRate, sumStress, reorderPeriod, sums);
+		slotsMoved = long(arrays.slotsMoved);
+		if (sumStress) setStressSums(sums, scene->iter);
 	}
 	// clang-format on
 };

@@ -104,9 +104,9 @@ void LayerStressIntegrator::sampleArrays(const LeanState& state)
 	addSample(
 	        state.disks.size(),
 	        [&](auto&& visit) {
-		        for (size_t id = 0; id < state.disks.size(); id++) {
-			        const LeanState::Disk&   d = state.disks[id];
-			        const LeanState::Motion& m = state.motion[id];
+		        for (size_t id = 0; id < state.disks.size(); id++) { // in id order, as from the objects: the same sums
+			        const LeanState::Disk&   d = state.disks[state.slotOf[id]];
+			        const LeanState::Motion& m = state.motion[state.slotOf[id]];
 			        if (d.radius < 0) continue;
 			        visit(id, d.x, d.y, m.dynamic, d.mass, d.vx, d.vy);
 		        }
@@ -117,7 +117,7 @@ void LayerStressIntegrator::sampleArrays(const LeanState& state)
 			        if (!p.real) continue;
 			        const LeanState::Contact& c = state.contacts[i];
 			        const Real                N = state.outcomes[i].N;
-			        visit(p.id1, p.id2, c.cellDist, N * c.nx + c.tx, N * c.ny + c.ty);
+			        visit(state.bodyOf[p.slot1], state.bodyOf[p.slot2], c.cellDist, N * c.nx + c.tx, N * c.ny + c.ty);
 		        }
 	        });
 }

@@ -37,8 +37,8 @@ void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
 	h.I        = I;
 	h.geom     = nullptr;
 	h.phys     = nullptr;
-	p.id1      = I->getId1();
-	p.id2      = I->getId2();
+	p.slot1    = slot(I->getId1());
+	p.slot2    = slot(I->getId2());
 	c.cellDist = I->cellDist;
 	p.imaged   = c.cellDist != Vector3i::Zero();
 	p.real     = false;
@@ -80,9 +80,10 @@ void LeanState::readBoxes(Scene* scene)
 	firstBoxIter                                = -1;
 	bool first                                  = true;
 	for (size_t id = 0; id < n; id++) {
-		const Body* b = bodies[id].get();
-		if (!b || disks[id].radius < 0) continue;
-		Motion& m = motion[id];
+		const Body*      b = bodies[id].get();
+		const Body::id_t k = slotOf[id];
+		if (!b || disks[k].radius < 0) continue;
+		Motion& m = motion[k];
 		m.bounded = bool(b->bound);
 		if (!m.bounded) continue;
 		readBox(m, *b->bound, first);
@@ -167,14 +168,16 @@ void LeanState::addLoadsToForces(Scene* scene)
 #ifdef YADE_OPENMP
 	if (nBodies) forces.addMaxId(Body::id_t(nBodies - 1)); // so that sync() sizes the summed arrays for every body
 	forces.sync();
-	for (size_t id = 0; id < nBodies; id++) {
-		const Load& l = loads[id];
+	for (size_t k = 0; k < nBodies; k++) {
+		const Load&      l  = loads[k];
+		const Body::id_t id = bodyOf[k];
 		if (l.fx != 0 || l.fy != 0) forces.addForceUnsynced(id, Vector3r(l.fx, l.fy, 0));
 		if (l.torque != 0) forces.addTorqueUnsynced(id, Vector3r(0, 0, l.torque));
 	}
 #else
-	for (size_t id = 0; id < nBodies; id++) {
-		const Load& l = loads[id];
+	for (size_t k = 0; k < nBodies; k++) {
+		const Load&      l  = loads[k];
+		const Body::id_t id = bodyOf[k];
 		if (l.fx != 0 || l.fy != 0) forces.addForce(id, Vector3r(l.fx, l.fy, 0));
 		if (l.torque != 0) forces.addTorque(id, Vector3r(0, 0, l.torque));
 	}
@@ -184,11 +187,11 @@ void LeanState::addLoadsToForces(Scene* scene)
 void LeanState::makeReal(Scene* scene, size_t i)
 {
 	const Pair& p = pairs[i];
-	checkDisk(p.id1);
-	checkDisk(p.id2);
-	const auto mass = [this](Body::id_t id) { return massForCollision(motion[id].dynamic, double(disks[id].mass)); };
+	checkDisk(p.slot1);
+	checkDisk(p.slot2);
+	const auto mass = [this](Body::id_t s) { return massForCollision(motion[s].dynamic, double(disks[s].mass)); };
 	const CohesiveTensilePhys::Constants k
-	        = CohesiveTensilePhys::constantsBetween(*parts[p.id1].cohesive, *parts[p.id2].cohesive, mass(p.id1), mass(p.id2));
+	        = CohesiveTensilePhys::constantsBetween(*parts[p.slot1].cohesive, *parts[p.slot2].cohesive, mass(p.slot1), mass(p.slot2));
 	// what loadContact would read from a new CohesiveTensilePhys (between, and its defaults); the normal is the step's
 	Contact& c = contacts[i];
 	c.kn       = k.kn;
@@ -204,10 +207,63 @@ void LeanState::makeReal(Scene* scene, size_t i)
 	handles[i].madeReal = scene->iter;
 }
 
-void LeanState::checkDisk(Body::id_t id) const
+void LeanState::checkDisk(Body::id_t k) const
 {
-	const Parts& q = parts[id];
-	lean_state_detail::checkDisk(id, q.sphere, q.cohesive, motion[id].z);
+	const Parts& q = parts[k];
+	lean_state_detail::checkDisk(bodyOf[k], q.sphere, q.cohesive, motion[k].z);
+}
+
+void LeanState::resizeBodies(size_t n)
+{
+	if (n < slotOf.size()) { // fewer bodies (O.bodies cleared or shrunk): the slots begin anew, in id order
+		slotOf.clear();
+		bodyOf.clear();
+		slotsMoved = 0;
+	}
+	for (size_t id = slotOf.size(); id < n; id++) {
+		slotOf.push_back(Body::id_t(id));
+		bodyOf.push_back(Body::id_t(id));
+	}
+	disks.resize(n);
+	motion.resize(n);
+	parts.resize(n);
+}
+
+void LeanState::reorder(bool byContacts)
+{
+	const size_t                 n = disks.size();
+	std::vector<Body::id_t>      next(n, -1); // by old slot: its new slot
+	Body::id_t                   placed = 0;
+	const auto                   place  = [&](Body::id_t k) {
+                if (size_t(k) < n && next[k] < 0) next[k] = placed++;
+	};
+	if (byContacts)
+		for (const Pair& p : pairs) {
+			place(p.slot1);
+			place(p.slot2);
+		}
+	for (size_t id = 0; id < n; id++) // the bodies no contact meets, in id order
+		place(slotOf[id]);
+	const auto permute = [&](auto& array) {
+		std::remove_reference_t<decltype(array)> moved(array.size());
+		for (size_t k = 0; k < array.size(); k++)
+			moved[next[k]] = std::move(array[k]);
+		array.swap(moved);
+	};
+	permute(disks);
+	permute(motion);
+	permute(parts);
+	permute(bodyOf);
+	if (loads.size() == n) permute(loads);
+	slotsMoved = 0;
+	for (size_t k = 0; k < n; k++)
+		slotsMoved += bodyOf[k] != Body::id_t(k);
+	for (size_t id = 0; id < n; id++)
+		slotOf[id] = next[slotOf[id]];
+	for (Pair& p : pairs) {
+		if (size_t(p.slot1) < n) p.slot1 = next[p.slot1];
+		if (size_t(p.slot2) < n) p.slot2 = next[p.slot2];
+	}
 }
 
 // The objects makeReal left to the write-back, as Ig2_Sphere_Sphere_ScGeom and the Ip2 functor would have made them:
@@ -218,8 +274,8 @@ void LeanState::makeObjects(size_t i)
 	const Contact&                 c  = contacts[i];
 	const shared_ptr<Interaction>& I  = handles[i].I;
 	auto                           g  = shared_ptr<ScGeom>(new ScGeom);
-	g->radius1                        = disks[p.id1].radius;
-	g->radius2                        = disks[p.id2].radius;
+	g->radius1                        = disks[p.slot1].radius;
+	g->radius2                        = disks[p.slot2].radius;
 	auto phys = CohesiveTensilePhys::withConstants({ c.kn, c.ks, c.mu, c.pullOff, c.zeta });
 	handles[i].geom = g.get();
 	handles[i].phys = phys.get();
@@ -237,12 +293,14 @@ void LeanState::endContact(Scene* scene, size_t i)
 	pairs[i].dirty    = false;
 }
 
-void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, StressSums& sums)
+void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums)
 {
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
 	const Real     dt       = scene->dt;
 	const size_t   nBodies  = disks.size();
+	if (reorderPeriod > 0 && scene->iter % reorderPeriod == 0) reorder(true);
+	else if (reorderPeriod <= 0 && slotsMoved) reorder(false);
 	loads.assign(nBodies, Load { 0, 0, 0 });
 	loadsIter     = scene->iter;
 	loadsInForces = false;
@@ -253,8 +311,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	Real       mass = 0, mux = 0, muy = 0, muxx = 0, muxy = 0, muyy = 0;
 	if (kinetic) {
 		const Matrix3r& L = scene->cell->velGrad;
-		for (size_t id = 0; id < nBodies; id++) {
-			const Disk& d = disks[id];
+		for (size_t k = 0; k < nBodies; k++) { // in the slots' order (the same in every state: see disks)
+			const Disk& d = disks[k];
 			if (d.radius < 0 || d.mass == 0) continue; // no body, or not dynamic (a dynamic body of no mass adds zeros)
 			const Real m = d.mass, ux = d.vx - L(0, 0) * d.x - L(0, 1) * d.y, uy = d.vy - L(1, 0) * d.x - L(1, 1) * d.y;
 			mass += m;
@@ -269,7 +327,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	const size_t nContacts = pairs.size();
 	for (size_t i = 0; i < nContacts; i++) {
 		Pair&            p   = pairs[i];
-		const Body::id_t id1 = p.id1, id2 = p.id2;
+		const Body::id_t id1 = p.slot1, id2 = p.slot2; // slots
 		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
 			endContact(scene, i);
 			continue;
@@ -394,28 +452,28 @@ void LeanState::integrate(Scene* scene, DiskNewtonIntegrator& newton)
 	const Vector3r&    gravity             = newton.gravity;
 	Real               maxDisplacementFlag = 0; // as NewtonIntegrator::saveMaximaDisplacement
 	Vector3r           highest = Vector3r::Constant(std::numeric_limits<Real>::infinity()), lowest = -highest; // the affine test's
-	for (size_t id = 0; id < disks.size(); id++) {
-		Disk& d = disks[id];
+	for (size_t k = 0; k < disks.size(); k++) { // by slot
+		Disk& d = disks[k];
 		if (d.radius < 0) continue;
-		Motion& m = motion[id];
+		Motion& m = motion[k];
 		if (m.clump) throw std::runtime_error("DiskNewtonIntegrator: clumps are not supported.");
 		const bool fixed = m.blockedDOFs == unsigned(State::DOF_ALL);
 		if (!fixed) {
 			if (m.blockedDOFs != disk)
-				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(id) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
+				throw std::runtime_error("DiskNewtonIntegrator: body #" + std::to_string(bodyOf[k]) + " must have blockedDOFs 'zXY' (a disk) or all blocked.");
 			Real fx = 0, fy = 0, tz = 0;
 			if (noForces) { // the container holds zeros (LeanStep may have left its reset to the next write-back): not
 				        // read; the forces are this step's loads (0 + load, as below), or none
 				if (pending) {
-					const Load& l = loads[id];
+					const Load& l = loads[k];
 					fx            = l.fx;
 					fy            = l.fy;
 					tz            = l.torque;
 				}
 			} else {
-				Vector3r f = forces.getForce(id), t = forces.getTorque(id);
+				Vector3r f = forces.getForce(bodyOf[k]), t = forces.getTorque(bodyOf[k]);
 				if (pending) { // as if added to the forces: the same sums
-					const Load& l = loads[id];
+					const Load& l = loads[k];
 					if (l.fx != 0 || l.fy != 0) f += Vector3r(l.fx, l.fy, 0);
 					if (l.torque != 0) t += Vector3r(0, 0, l.torque);
 				}

@@ -17,6 +17,7 @@
 #include <pkg/common/Sphere.hpp>
 #include <pkg/dem/ScGeom.hpp>
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -44,12 +45,24 @@ struct LeanState {
 		unsigned    blockedDOFs;
 		bool        bounded, clump, dynamic;
 	};
-	std::vector<Disk>   disks;  // by body id
-	std::vector<Motion> motion; // by body id
+	// The per-body arrays are by slot, not by body id: every DiskContactLoop.reorderPeriod steps the contact step puts
+	// the disks in the order the contacts first meet them (the container's, spatial after SpatiallyOrderedCollider's
+	// sort), so that a contact's two disks and loads are near the last contact's in memory as well as in space (issue
+	// 18: at n = 16 000 the arrays no longer fit a core's L2, and ids that do not follow space cost misses consecutive
+	// contacts do not share; results/throughput_disk_slots.md). Every body id below the number of bodies has a slot.
+	// The order is a function of the container and the step alone, so any two states of the same scene (a LeanStep's,
+	// DiskContactLoop's) agree on it and sum in the same order.
+	std::vector<Disk>       disks;  // by slot
+	std::vector<Motion>     motion; // by slot
+	std::vector<Body::id_t> bodyOf; // by slot: its body's id
+	std::vector<Body::id_t> slotOf; // by body id: its slot
+	size_t                  slotsMoved = 0; // slots that hold another body than the one of their number (0: in id order)
+	// the slot of a body id, or the largest id_t for an id beyond the bodies (the contact step ends such a contact)
+	Body::id_t slot(Body::id_t id) const { return size_t(id) < slotOf.size() ? slotOf[id] : std::numeric_limits<Body::id_t>::max(); }
 	struct Load {
 		Real fx, fy, torque;
 	};
-	std::vector<Load> loads; // this step's contact forces and torques (about z), by id
+	std::vector<Load> loads; // this step's contact forces and torques (about z), by slot
 	long              loadsIter     = -1;    // the step they are of
 	bool              loadsInForces = false; // whether they were added to scene->forces already
 	// set by LeanStep: scene->forces was reset at step forcesZeroIter (with no permanent forces) and only the lean
@@ -61,7 +74,7 @@ struct LeanState {
 	// arrays: what every entry's step reads (Pair, 12 bytes), and what only a real contact's does (Contact, 96 bytes),
 	// so that the potential contacts, 60 % of the entries, stream an eighth of the bytes.
 	struct Pair {
-		Body::id_t id1, id2;
+		Body::id_t slot1, slot2; // the bodies' slots (not their ids)
 		bool       imaged; // cellDist != 0: the second disk's image is in another cell (most contacts are inside the cell)
 		bool       real;
 		bool       dirty; // stepped since its objects were last written
@@ -100,7 +113,7 @@ struct LeanState {
 		const CohesiveTensileMat* cohesive = nullptr; // material as a CohesiveTensileMat (cast when material changed)
 		bool                      sphere   = false;
 	};
-	std::vector<Parts> parts;
+	std::vector<Parts> parts; // by slot
 	long   firstBoxIter  = -1; // Bound::lastUpdateIter of the first body with a box, when the bodies were read
 	Real   boxHalfWidthMax = 0; // the largest half-width of a box along any axis, without its sweep, when they were read
 
@@ -134,11 +147,14 @@ struct LeanState {
 	struct StressSums {
 		Matrix3r contact = Matrix3r::Zero(), kinetic = Matrix3r::Zero();
 	};
-	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, StressSums& sums);
+	// (at the steps that are multiples of reorderPeriod: the slots first reordered, by the contacts or, with 0, by id)
+	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums);
 	// One leapfrog step of every body (DiskNewtonIntegrator's), forces = scene->forces plus the loads not added there
 	void integrate(Scene* scene, DiskNewtonIntegrator& newton);
 
 private:
+	void resizeBodies(size_t n); // the per-body arrays for n body ids; a new id gets the next slot
+	void reorder(bool byContacts); // the slots in the order the contacts first meet them (see disks), or of the ids
 	void loadContact(size_t i, const shared_ptr<Interaction>& I);
 	void refresh(size_t i);
 	void makeReal(Scene* scene, size_t i);
@@ -165,24 +181,23 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 	const size_t                         n      = bodies.size();
 	// with disksOnly, every body checked once, from the parts read below (then each new contact: makeReal)
 	const bool check = disksOnly && n != checkedBodies;
-	disks.resize(n);
-	motion.resize(n);
-	parts.resize(n);
+	resizeBodies(n);
 	firstBoxIter = -1;
 	bool first   = true;
 	for (size_t id = 0; id < n; id++) {
 		prefetchForIntegration(bodies, id);
-		const Body* b = bodies[id].get();
+		const Body*      b = bodies[id].get();
+		const Body::id_t k = slotOf[id];
 		if (!b) {
-			disks[id] = Disk { 0, 0, 0, 0, 0, -1, 0, 0 };
-			parts[id] = Parts {};
+			disks[k] = Disk { 0, 0, 0, 0, 0, -1, 0, 0 };
+			parts[k] = Parts {};
 			continue;
 		}
 		const State&    st  = *b->state;
 		const Vector3r& pos = st.se3.position; // st.pos, without the load of the reference (prefetch_bodies.h)
 		const bool      dynamic = b->isDynamic();
 		const auto*     sphere  = dynamic_cast<const Sphere*>(b->shape.get());
-		Parts&          q       = parts[id];
+		Parts&          q       = parts[k];
 		q.sphere                = sphere;
 		if (q.material != b->material) {
 			q.material = b->material;
@@ -190,9 +205,9 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		}
 		if (check) lean_state_detail::checkDisk(Body::id_t(id), q.sphere, q.cohesive, pos[2]);
 		// radius 0 for another shape: the integrator alone moves other shapes too (the contact loop refuses them)
-		disks[id] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], sphere ? sphere->radius : 0, dynamic ? st.mass : 0,
+		disks[k] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], sphere ? sphere->radius : 0, dynamic ? st.mass : 0,
 			           st.inertia[2] };
-		Motion& m           = motion[id];
+		Motion& m           = motion[k];
 		m.z                 = pos[2];
 		m.vz                = st.vel[2];
 		m.ori               = st.se3.orientation;
@@ -244,11 +259,12 @@ inline void LeanState::writeBodies(Scene* scene) const
 	const size_t                         n      = std::min(bodies.size(), disks.size());
 	for (size_t id = 0; id < n; id++) {
 		prefetchForIntegration(bodies, id);
-		const Body* b = bodies[id].get();
-		if (!b || disks[id].radius < 0) continue;
+		const Body*      b = bodies[id].get();
+		const Body::id_t k = slotOf[id];
+		if (!b || disks[k].radius < 0) continue;
 		State&        s = *b->state;
-		const Disk&   d = disks[id];
-		const Motion& m = motion[id];
+		const Disk&   d = disks[k];
+		const Motion& m = motion[k];
 		s.se3.position  = Vector3r(d.x, d.y, m.z);
 		s.se3.orientation = m.ori;
 		s.vel           = Vector3r(d.vx, d.vy, m.vz);

@@ -103,8 +103,7 @@ void LeanStep::action()
 			if (e->dead) continue;
 			bool ran = true;
 			if (auto* loop = dynamic_cast<DiskContactLoop*>(e.get())) {
-				state.contactStep(scene, loop->extrapolateRate, loop->sumStress, sums);
-				if (loop->sumStress) loop->setStressSums(sums, scene->iter);
+				loop->step(state, sums);
 			} else if (auto* newton = dynamic_cast<DiskNewtonIntegrator*>(e.get())) {
 				state.integrate(scene, *newton);
 			} else if (auto* collider = dynamic_cast<InsertionSortCollider*>(e.get())) {

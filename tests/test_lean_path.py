@@ -47,6 +47,9 @@ def test_lean_path_follows_a_cell_flip_and_a_cohesion_change_from_python(scene):
     r = scene('lean_vs_stock.py', {'case': 'shear_flip', 'pullOff': 5, 'steps': 2400})
     print(r)
     assert r['tilt'][0] < 0 and r['tilt'][1] == pytest.approx(r['tilt'][0], rel=1e-12)  # it flipped, in both
+    # the lean arrays hold the disks out of id order (put in the contacts' order at steps 0, 1000 and 2000, with
+    # contacts under way): the forces still reach the right bodies
+    assert r['slots_moved'] > 100
     assert r['contacts'][0] == r['contacts'][1] > 100
     assert r['dpos'] < 1e-8
     assert r['dvel'] < 1e-7 * r['vmax']
@@ -71,6 +74,8 @@ def test_lean_path_refuses_what_it_does_not_integrate(scene):
     assert 'damping must be 0' in r['damping']
     assert 'not a Sphere' in r['clump'] or 'clumps are not supported' in r['clump']  # the clump's own body, or its members
     assert 'body #1 is not a Sphere of CohesiveTensileMat' in r['material_swapped']  # at its new contact with #2
+    assert r['reorder_period'] == "DiskContactLoop.reorderPeriod = -1 is out of range: must be >= 0 (0: the ids' order)"
+    assert r['reorder_period_built'] == "DiskContactLoop.reorderPeriod = -3 is out of range: must be >= 0 (0: the ids' order)"
     assert r['disks'] is None
 
 

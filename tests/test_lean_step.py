@@ -65,6 +65,7 @@ def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
     assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0 and a['dstress'] == 0 and a['dori'] == 0
     assert a['contacts'][0] == a['contacts'][1] > 100
     assert a['sorts'][0] == a['sorts'][1] >= 3
+    assert a['slots_moved'] > 100  # the LeanStep's arrays out of id order: the same sums all the same
     if case == 'incline':  # the layer stress integrals, from the arrays inside the LeanStep
         assert a['dlayers'] == 0 and a['layers_max'] > 0
     if case == 'shear_flip':

@@ -15,7 +15,7 @@ import sys
 
 from yade import O
 from yade.minieigenHP import Matrix3, Quaternion, Vector3
-from yade.wrapper import CohesiveTensileMat, ForceEngine, LayerStressIntegrator, PlaneShearController, SpatiallyOrderedCollider
+from yade.wrapper import CohesiveTensileMat, DiskContactLoop, ForceEngine, LayerStressIntegrator, PlaneShearController, SpatiallyOrderedCollider
 
 from contact_engines import cohesive_engines, collision_time, lean_engines, scene_engines, set_engines
 from disks import disk, staggered_lattice
@@ -93,7 +93,8 @@ def build(lean, own_arrays=True):
                                 i.phys.frictionCoeff, i.geom.penetrationDepth, i.phys.totalNormalForce) for i in O.interactions if i.isReal}
     return layer_sums, objects, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
             len(objects), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
-            next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
+            next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0),
+            next((e.slotsMoved for e in scene_engines() if isinstance(e, DiskContactLoop)), 0))  # disks its arrays hold out of id order
 
 
 # compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
@@ -122,5 +123,5 @@ print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax'
                               'contacts': [stock[2], lean[2]],
                               'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
                               'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]],
-                              'sorts': [stock[5], lean[5]], 'contacts_in_both': len(both), 'made_real_differs': made_real_differs,
+                              'sorts': [stock[5], lean[5]], 'slots_moved': lean[6], 'contacts_in_both': len(both), 'made_real_differs': made_real_differs,
                               'dconstants': dconstants, 'doverlap': doverlap, 'dnormal': dnormal}))
