@@ -5,6 +5,8 @@ objects while the arrays hold the state: a PyRunner in the middle of a run, edit
 O.saveTmp/O.loadTmp, a body added. A missed write-back shows at once (the PyRunner sees stale positions, a change is
 lost); a missed read-back too (an edit has no effect). tests/test_lean_path.py checks the same path against YADE's
 stock engines."""
+from pathlib import Path
+
 import pytest
 
 
@@ -70,3 +72,15 @@ def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
         assert a['dlayers'] == 0 and a['layers_max'] > 0
     if case == 'shear_flip':
         assert a['tilt'][0] < 0 and a['tilt'][1] == a['tilt'][0]  # it flipped
+
+
+def test_a_state_saved_by_the_previous_revision_continues_as_it_would_there(scene):
+    # tests/data/lean_shear_state_f0b43e7.yade.gz: a cohesive shear cell on the lean path, 200 steps, saved at f0b43e7
+    # (tests/scenes/saved_state.py, case 'save', run from that tree), before DiskContactLoop had reorderPeriod. Attributes
+    # added since are not saved (Attr::noSave), so the state loads; 200 steps on it (no reordering before step 1000)
+    # give what f0b43e7's own build gave from it: 102 real contacts, height 7.979066419725412
+    r = scene('saved_state.py', {'case': 'load', 'path': str(Path(__file__).parent / 'data' / 'lean_shear_state_f0b43e7.yade.gz')})
+    assert r['iter'] == 400 and r['engines'] == ['LeanStep']
+    assert r['reorder_period'] == 1000  # the default again after a load
+    assert r['contacts'] == 102
+    assert r['height'] == pytest.approx(7.979066419725412, rel=1e-9)
