@@ -105,8 +105,9 @@ void LayerStressIntegrator::sampleArrays(const LeanState& state)
 	        state.disks.size(),
 	        [&](auto&& visit) {
 		        for (size_t id = 0; id < state.disks.size(); id++) { // in id order, as from the objects: the same sums
-			        const LeanState::Disk&   d = state.disks[state.slotOf[id]];
-			        const LeanState::Motion& m = state.motion[state.slotOf[id]];
+			        const Body::id_t         k = state.slotOf[id];
+			        const LeanState::Disk&   d = state.disks[k];
+			        const LeanState::Motion& m = state.motion[k];
 			        if (d.radius < 0) continue;
 			        visit(id, d.x, d.y, m.dynamic, d.mass, d.vx, d.vy);
 		        }

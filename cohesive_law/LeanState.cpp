@@ -215,7 +215,11 @@ void LeanState::checkDisk(Body::id_t k) const
 
 void LeanState::resizeBodies(size_t n)
 {
-	if (n < slotOf.size()) { // fewer bodies (O.bodies cleared or shrunk): the slots begin anew, in id order
+	if (n < slotOf.size()) { // fewer bodies (O.bodies cleared): the slots begin anew, in id order, and the entries kept
+		                 // (refreshed, not loaded anew) take their bodies' new slots: the id itself, or none
+		for (Pair& p : pairs)
+			for (Body::id_t* k : { &p.slot1, &p.slot2 })
+				*k = size_t(*k) < bodyOf.size() && size_t(bodyOf[*k]) < n ? bodyOf[*k] : std::numeric_limits<Body::id_t>::max();
 		slotOf.clear();
 		bodyOf.clear();
 		slotsMoved = 0;
@@ -253,8 +257,7 @@ void LeanState::reorder(bool byContacts)
 	permute(disks);
 	permute(motion);
 	permute(parts);
-	permute(bodyOf);
-	if (loads.size() == n) permute(loads);
+	permute(bodyOf); // not the loads: the contact step reorders before it sets them anew, and no older loads are used
 	slotsMoved = 0;
 	for (size_t k = 0; k < n; k++)
 		slotsMoved += bodyOf[k] != Body::id_t(k);
