@@ -20,7 +20,7 @@ void DiskContactLoop::action()
 	state.readContacts(scene);
 	LeanState::StressSums sums;
 	step(state, sums);
-	state.writeContacts();
+	state.writeContacts(scene);
 	state.addLoadsToForces(scene);
 }
 

@@ -50,10 +50,10 @@ public:
 		stressIter       = iter;
 	}
 	// the contact step, on its own arrays or a LeanStep's
-	void step(LeanState& arrays, LeanState::StressSums& sums)
+	void step(LeanState& arrays, LeanState::StressSums& sums, bool storeOutcomes = true)
 	{
 		validate();
-		arrays.contactStep(scene, extrapolateRate, sumStress, reorderPeriod, sums);
+		arrays.contactStep(scene, extrapolateRate, sumStress, reorderPeriod, sums, storeOutcomes);
 		slotsMoved = long(arrays.slotsMoved);
 		if (sumStress) setStressSums(sums, scene->iter);
 	}

@@ -133,8 +133,33 @@ void LeanState::followContainer(Scene* scene)
 	}
 }
 
-void LeanState::writeContacts()
+void LeanState::recomputeOutcomes(Scene* scene)
 {
+	const bool     periodic = scene->isPeriodic;
+	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
+	for (size_t i = 0; i < pairs.size(); i++) {
+		const Pair& p = pairs[i];
+		if (!p.dirty) continue;
+		const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
+		const Contact& c = contacts[i];
+		Real           bx = s2.x - s1.x, by = s2.y - s1.y, dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;
+		if (periodic && p.imaged) {
+			const Vector3r shift = hSize * c.cellDist.cast<Real>(), shiftVel = scene->cell->intrShiftVel(c.cellDist);
+			bx += shift[0];
+			by += shift[1];
+			dvx += shiftVel[0];
+			dvy += shiftVel[1];
+		}
+		const Real dist = std::sqrt(bx * bx + by * by), h = s1.radius + s2.radius - dist;
+		const Real N    = cohesive_tensile::normal_force(c.kn, c.zeta, c.pullOff, h, -(dvx * c.nx + dvy * c.ny));
+		outcomes[i]     = Outcome { h, N, s1.x + (s1.radius - 0.5 * h) * c.nx, s1.y + (s1.radius - 0.5 * h) * c.ny, 0, 0 };
+	}
+	outcomesStored = true;
+}
+
+void LeanState::writeContacts(Scene* scene)
+{
+	if (!outcomesStored) recomputeOutcomes(scene);
 	for (size_t i = 0; i < pairs.size(); i++) {
 		if (!pairs[i].dirty) continue;
 		pairs[i].dirty         = false;
@@ -296,7 +321,7 @@ void LeanState::endContact(Scene* scene, size_t i)
 	pairs[i].dirty    = false;
 }
 
-void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums)
+void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes)
 {
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
@@ -307,7 +332,9 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	loads.assign(nBodies, Load { 0, 0, 0 });
 	loadsIter     = scene->iter;
 	loadsInForces = false;
-	outcomesIter  = scene->iter;
+	outcomesIter   = storeOutcomes ? scene->iter : -1;
+	outcomesStored = storeOutcomes;
+	outcomeStores += storeOutcomes;
 	// the kinetic stress relative to the mean flow about the centre of mass (see PlaneShearController): with
 	// u = v - velGrad x, sum m v' v'^T = sum m u u^T - M u_cm u_cm^T
 	const bool kinetic = sumStress && periodic;
@@ -394,7 +421,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			syx -= fy * bx;
 			syy -= fy * by;
 		}
-		outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
+		if (storeOutcomes) outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
 	}
 	if (sumStress) {
 		sums.contact << sxx, sxy, 0, syx, syy, 0, 0, 0, 0;

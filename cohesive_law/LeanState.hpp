@@ -102,6 +102,10 @@ struct LeanState {
 	std::vector<Contact> contacts;
 	std::vector<Outcome> outcomes;
 	long                 outcomesIter = -1; // the step of the outcomes, if the contacts were not read again since
+	// whether the last contact step stored the outcomes (LeanStep skips the store where no write-back can follow before
+	// the next contact step); a write-back without them recomputes them from the arrays as they are (writeContacts)
+	bool   outcomesStored = true;
+	size_t outcomeStores  = 0; // contact steps that stored them (diagnostics)
 	std::vector<Handle>  handles;
 
 	size_t checkedBodies = 0; // bodies checked to be disks of CohesiveTensileMat
@@ -138,8 +142,9 @@ struct LeanState {
 	}
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
-	// contacts and outcomes -> ScGeom and CohesiveTensilePhys, made for the contacts that have none yet
-	void writeContacts();
+	// contacts and outcomes -> ScGeom and CohesiveTensilePhys, made for the contacts that have none yet (the outcomes
+	// first recomputed where the last contact step did not store them)
+	void writeContacts(Scene* scene);
 	// loads -> scene->forces (once per step)
 	void addLoadsToForces(Scene* scene);
 
@@ -148,7 +153,8 @@ struct LeanState {
 		Matrix3r contact = Matrix3r::Zero(), kinetic = Matrix3r::Zero();
 	};
 	// (at the steps that are multiples of reorderPeriod: the slots first reordered, by the contacts or, with 0, by id)
-	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums);
+	// (storeOutcomes false: the outcomes left unstored, for a step after which no write-back comes)
+	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes = true);
 	// One leapfrog step of every body (DiskNewtonIntegrator's), forces = scene->forces plus the loads not added there
 	void integrate(Scene* scene, DiskNewtonIntegrator& newton);
 
@@ -161,6 +167,10 @@ private:
 	void checkDisk(Body::id_t id) const; // lean_state_detail::checkDisk from parts and motion
 	void makeObjects(size_t i);
 	void endContact(Scene* scene, size_t i);
+	// the outcomes of the stepped contacts from the arrays as they are now (after the integrator): the overlap, contact
+	// point and normal force of the present positions and velocities, no shear increment. Only for a write-back that
+	// nothing foretold (an O.pause() from another thread, an exception), after a step that left them unstored.
+	void recomputeOutcomes(Scene* scene);
 };
 
 // The passes over YADE's objects, inline (always: their prefetches must reach the code of the engines that call them,

@@ -9,6 +9,7 @@
 #include <core/Timing.hpp>
 #include <pkg/common/ForceResetter.hpp>
 #include <pkg/common/InsertionSortCollider.hpp>
+#include <pkg/common/PyRunner.hpp>
 
 #include <cmath>
 
@@ -40,7 +41,7 @@ void LeanStep::readAll()
 void LeanStep::writeAll()
 {
 	state.writeBodies(scene);
-	state.writeContacts();
+	state.writeContacts(scene);
 	if (forcesResetDue) { // the reset ForceResetter left to this point (below)
 		scene->forces.reset(scene->iter);
 		forcesResetDue = false;
@@ -58,6 +59,42 @@ bool LeanStep::lastStepOfRun() const
 	if (scene->stopAtIter <= scene->iter) return true;
 	if (scene->iter + 1 == scene->stopAtIter) return true;
 	return scene->stopAtTime > 0 && scene->time + scene->dt >= scene->stopAtTime * (1 - 1e-12);
+}
+
+// Whether a PyRunner will be activated at this step, from the counters PeriodicEngine::isActivated reads (which must
+// not be called before its turn: it changes them). Neither iter nor time changes within a step; the wall clock does,
+// so a realPeriod makes it unforeseeable, as do a first run and a reset of the time (true: it may).
+static bool mayActivate(const PyRunner& r, const Scene& scene)
+{
+	if (r.dead) return false;
+	if (r.realPeriod > 0 || r.nDone == 0 || scene.iter < r.iterLast) return true;
+	if (r.nDo >= 0 && r.nDone >= r.nDo) return false;
+	return (r.virtPeriod > 0 && scene.time - r.virtLast >= r.virtPeriod) || (r.iterPeriod > 0 && scene.iter - r.iterLast >= r.iterPeriod);
+}
+
+// Whether anything after the contact loop at index `loop` may read this step's outcomes: a write-back (a foreign
+// engine activated, the end of the run) or the layer stress's sample. Everything this cannot foresee (an engine it does
+// not know, an O.pause() from another thread, an exception) still gets them: the write-back then recomputes them.
+bool LeanStep::outcomesMayBeRead(size_t loop) const
+{
+	if (lastStepOfRun()) return true;
+	for (size_t k = loop + 1; k < engines.size(); k++) {
+		const Engine* e = engines[k].get();
+		if (e->dead || dynamic_cast<const DiskNewtonIntegrator*>(e) || dynamic_cast<const InsertionSortCollider*>(e)
+		    || dynamic_cast<const ForceResetter*>(e))
+			continue; // known: they read no contact's outcome (the collider writes only the bodies)
+		if (dynamic_cast<const PlaneShearController*>(e) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) continue;
+		if (const auto* layers = dynamic_cast<const LayerStressIntegrator*>(e)) {
+			if (layers->samplesNow()) return true;
+			continue;
+		}
+		if (const auto* runner = dynamic_cast<const PyRunner*>(e); runner && typeid(*runner) == typeid(PyRunner)) {
+			if (mayActivate(*runner, *scene)) return true;
+			continue;
+		}
+		return true;
+	}
+	return false;
 }
 
 bool LeanStep::runForeign(Engine& e)
@@ -98,12 +135,16 @@ void LeanStep::action()
 	TimingInfo::delta     last   = TimingInfo::getNow();
 	LeanState::StressSums sums;
 	try {
-		for (const auto& e : engines) {
+		for (size_t k = 0; k < engines.size(); k++) {
+			const shared_ptr<Engine>& e = engines[k];
 			e->scene = scene;
 			if (e->dead) continue;
 			bool ran = true;
 			if (auto* loop = dynamic_cast<DiskContactLoop*>(e.get())) {
-				loop->step(state, sums);
+				for (size_t later = k + 1; later < engines.size(); later++)
+					engines[later]->scene = scene; // for the forecast's reads
+				loop->step(state, sums, !forecastWriteBacks || outcomesMayBeRead(k));
+				outcomeStores = long(state.outcomeStores);
 			} else if (auto* newton = dynamic_cast<DiskNewtonIntegrator*>(e.get())) {
 				state.integrate(scene, *newton);
 			} else if (auto* collider = dynamic_cast<InsertionSortCollider*>(e.get())) {

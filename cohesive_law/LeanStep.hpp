@@ -25,6 +25,7 @@ class LeanStep : public Collider {
 	void      readAll();
 	void      writeAll();
 	bool      lastStepOfRun() const;
+	bool      outcomesMayBeRead(size_t loop) const;
 	bool      runForeign(Engine& e); // false: it was not activated
 	// YADE's InsertionSortCollider changes the boxes and the container only: the bodies are written for it, and after it
 	// the boxes read and the contacts' entries moved with their interactions, without reading the objects back
@@ -49,6 +50,8 @@ public:
 		"``O.run()`` runs in the background. The trajectory is the same, bit for bit, as with the same engines at the top level. It is a Collider only so that a flip of the cell (Cell.flipCell) reaches the collider inside it; it finds no contacts itself.",
 		((std::vector<shared_ptr<Engine>>, engines, , , "The engines of the step, in order (as :yref:`Omega.engines` would hold them)."))
 		((long, syncs, 0, Attr::readonly, "How many times the arrays were written back (diagnostics)."))
+		((bool, forecastWriteBacks, true, Attr::noSave, "Store each contact's outcome only at the steps after which a write-back or the layer stress's sample may come (foreseen from the engines after the contact loop; one nobody foresaw recomputes them). False: at every step, as before (for comparisons; the trajectory is the same either way). Not saved."))
+		((long, outcomeStores, 0, Attr::readonly | Attr::noSave, "How many contact steps stored each contact's outcome (overlap, normal force, contact point, shear increment) for YADE's objects: only those after which a write-back or the layer stress's sample may come (diagnostics; not saved)."))
 	);
 	// clang-format on
 };

@@ -23,6 +23,26 @@ def test_pyrunner_that_reads_positions_and_changes_velocities_and_cohesion_mid_r
     assert r['seen'] == 1200 // 37 and r['seen_same']  # what it read: the exact positions, every time
     assert_bit_for_bit(r)
     assert r['syncs'] < 0.3 * 1200  # the arrays are written back around the PyRunner and the collider, not every step
+    # what it read of the contacts (overlap, contact point, normal force) was exact too (seen_same), though the contact
+    # step stores those outcomes only at its 32 steps, its first (unforeseeable: nDone = 0) and the run's last
+    assert r['stores'] == 1200 // 37 + 2
+
+
+def test_a_pyrunner_on_the_wall_clock_cannot_be_foreseen_so_every_step_stores_the_outcomes_it_reads(scene):
+    r = scene('lean_step_sync.py', {'case': 'realperiod'})
+    print(r)
+    assert r['seen'] == 1200 and r['seen_same'] and r['stores'] == 1200
+    assert_bit_for_bit(r)
+
+
+def test_an_error_after_a_step_that_skipped_the_outcomes_leaves_contacts_recomputed_exactly(scene):
+    # the integrator refuses damping after the contact step; the write-back of the error recomputes the outcomes from
+    # the arrays, which the integrator had not moved yet: the same overlaps, contact points and forces as stored ones
+    r = scene('lean_step_sync.py', {'case': 'exception'})
+    print(r)
+    assert r['said'] == ['DiskNewtonIntegrator: damping must be 0 (use NewtonIntegrator for numerical damping).']
+    assert r['stores'] == 1  # the first run's last step only: the erring step skipped the store
+    assert_bit_for_bit(r)
 
 
 def test_changes_between_two_runs_and_single_steps_reach_the_next_step(scene):

@@ -5,7 +5,11 @@
 #                 the contacts, in the middle of one O.run;
 #   between_runs: the same changes made from Python between two O.run calls, and O.step() calls in between;
 #   save_load:    O.saveTmp / O.loadTmp between two runs;
-#   add_body:     a disk added between two runs.
+#   add_body:     a disk added between two runs;
+#   realperiod:   a PyRunner on the wall clock (realPeriod), whose activation no step can foresee, reads the contacts'
+#                 outcomes (overlap, normal force, contact point) at every step;
+#   exception:    the integrator raises (damping set between runs) after the contact step of a step that did not store
+#                 the outcomes, so that the write-back after the error recomputes them.
 # Prints RESULT with the largest differences (bit for bit: 0) and what the PyRunner saw.
 import json
 import math
@@ -25,9 +29,14 @@ KN = 1e4
 seen = []
 
 
+def outcomes():
+    """What a write-back gives the contacts from the contact step's outcomes."""
+    return sum(i.geom.penetrationDepth + i.geom.contactPoint[0] + i.phys.normalForce[1] for i in O.interactions if i.isReal)
+
+
 def meddle():
     """What a PyRunner or a user may do: read positions, slow some disks, double the contacts' cohesion once."""
-    seen.append(sum(b.state.pos[0] + b.state.pos[1] for b in O.bodies))
+    seen.append((sum(b.state.pos[0] + b.state.pos[1] for b in O.bodies), outcomes()))
     for b in list(O.bodies)[::17]:
         b.state.vel = b.state.vel * 0.9
         b.state.angVel = b.state.angVel * 0.5
@@ -51,11 +60,20 @@ def build(own_arrays):
     extra = [PlaneShearController(pressure=1.0, gp=100.0, shearRate=0.05, label='ctrl')]
     if case == 'pyrunner':
         extra.append(PyRunner(iterPeriod=37, command='meddle()', label='meddler'))
+    if case == 'realperiod':
+        extra.append(PyRunner(realPeriod=1e-9, command='seen.append(outcomes())'))
     set_engines(cohesive_engines(extra=extra), own_arrays=own_arrays)
     O.dt = collision_time(KN, 0.1, 0.32) / 50
     O.cell.velGrad = Matrix3(0, 0.05, 0, 0, 0, 0, 0, 0, 0)
-    if case == 'pyrunner':
+    if case in ('pyrunner', 'realperiod'):
         O.run(steps, True)
+    elif case == 'exception':
+        O.run(steps, True)
+        scene_engines()[-1].damping = 0.1  # refused by the integrator at the next step, after the contact step
+        try:
+            O.run(10, True)
+        except RuntimeError as err:
+            seen.append(str(err))
     elif case == 'between_runs':
         O.run(steps // 2, True)
         meddle()
@@ -82,11 +100,12 @@ def build(own_arrays):
             # every value the write-back gives a contact's objects, those it makes for the contacts begun since the last
             # one included (prevHdot is NaN only on a contact not stepped yet)
             'contacts': sorted((i.id1, i.id2, i.iterMadeReal, i.geom.refR1, i.geom.refR2, tuple(i.geom.normal), i.geom.penetrationDepth,
-                                tuple(i.geom.contactPoint), tuple(i.geom.shearInc), i.phys.kn, i.phys.ks, i.phys.zeta, i.phys.pullOff,
+                                tuple(i.geom.contactPoint), None if case == 'exception' else tuple(i.geom.shearInc), i.phys.kn, i.phys.ks, i.phys.zeta, i.phys.pullOff,
                                 i.phys.frictionCoeff, None if math.isnan(i.phys.prevHdot) else i.phys.prevHdot, i.phys.totalNormalForce,
                                 tuple(i.phys.shearForce), tuple(i.phys.normalForce))
                                for i in O.interactions if i.isReal),
             'stress': ctrl.stress, 'seen': list(seen), 'syncs': O.engines[0].syncs if own_arrays else None,
+            'stores': O.engines[0].outcomeStores if own_arrays else None,
             'iter': O.iter}
 
 
@@ -99,5 +118,5 @@ print('RESULT ' + json.dumps({
     'bodies': [len(flat['bodies']), len(arrays['bodies'])], 'iter': [flat['iter'], arrays['iter']],
     'contacts_same': flat['contacts'] == arrays['contacts'], 'contacts': len(flat['contacts']),
     'dstress': (flat['stress'] - arrays['stress']).maxAbsCoeff(), 'seen_same': flat['seen'] == arrays['seen'],
-    'seen': len(flat['seen']), 'syncs': arrays['syncs'],
+    'seen': len(flat['seen']), 'syncs': arrays['syncs'], 'stores': arrays['stores'], 'said': flat['seen'][-1:],
     'vmax': max(b[1].norm() for b in flat['bodies'])}))
