@@ -142,14 +142,7 @@ void LeanState::recomputeOutcomes(Scene* scene)
 		if (!p.dirty) continue;
 		const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
 		const Contact& c = contacts[i];
-		Real           bx = s2.x - s1.x, by = s2.y - s1.y, dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy;
-		if (periodic && p.imaged) {
-			const Vector3r shift = hSize * c.cellDist.cast<Real>(), shiftVel = scene->cell->intrShiftVel(c.cellDist);
-			bx += shift[0];
-			by += shift[1];
-			dvx += shiftVel[0];
-			dvy += shiftVel[1];
-		}
+		const auto [bx, by, dvx, dvy] = branch(s1, s2, p, i, periodic, hSize, *scene);
 		const Real dist = std::sqrt(bx * bx + by * by), h = s1.radius + s2.radius - dist;
 		const Real N    = cohesive_tensile::normal_force(c.kn, c.zeta, c.pullOff, h, -(dvx * c.nx + dvy * c.ny));
 		outcomes[i]     = Outcome { h, N, s1.x + (s1.radius - 0.5 * h) * c.nx, s1.y + (s1.radius - 0.5 * h) * c.ny, 0, 0 };
@@ -363,16 +356,7 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			continue;
 		}
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		Real bx = s2.x - s1.x, by = s2.y - s1.y;       // branch from 1 to 2
-		Real dvx = s2.vx - s1.vx, dvy = s2.vy - s1.vy; // velocity of 2's image relative to 1
-		if (periodic && p.imaged) {
-			const Vector3i& cd    = contacts[i].cellDist;
-			const Vector3r  shift = hSize * cd.cast<Real>(), shiftVel = scene->cell->intrShiftVel(cd);
-			bx += shift[0];
-			by += shift[1];
-			dvx += shiftVel[0];
-			dvy += shiftVel[1];
-		}
+		const auto [bx, by, dvx, dvy] = branch(s1, s2, p, i, periodic, hSize, *scene);
 		const bool wasReal = p.real;
 		const Real r1 = s1.radius, r2 = s2.radius;
 		const Real distSq = bx * bx + by * by;

@@ -167,6 +167,23 @@ private:
 	void checkDisk(Body::id_t id) const; // lean_state_detail::checkDisk from parts and motion
 	void makeObjects(size_t i);
 	void endContact(Scene* scene, size_t i);
+	// entry i's branch from disk 1 to disk 2's image (x, y) and that image's velocity relative to disk 1 (vx, vy)
+	struct Branch {
+		Real x, y, vx, vy;
+	};
+	Branch branch(const Disk& s1, const Disk& s2, const Pair& p, size_t i, bool periodic, const Matrix3r& hSize, const Scene& scene) const
+	{
+		Branch b { s2.x - s1.x, s2.y - s1.y, s2.vx - s1.vx, s2.vy - s1.vy };
+		if (periodic && p.imaged) {
+			const Vector3i& cd    = contacts[i].cellDist;
+			const Vector3r  shift = hSize * cd.cast<Real>(), shiftVel = scene.cell->intrShiftVel(cd);
+			b.x += shift[0];
+			b.y += shift[1];
+			b.vx += shiftVel[0];
+			b.vy += shiftVel[1];
+		}
+		return b;
+	}
 	// the outcomes of the stepped contacts from the arrays as they are now (after the integrator): the overlap, contact
 	// point and normal force of the present positions and velocities, no shear increment. Only for a write-back that
 	// nothing foretold (an O.pause() from another thread, an exception), after a step that left them unstored.

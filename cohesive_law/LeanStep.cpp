@@ -83,7 +83,7 @@ bool LeanStep::outcomesMayBeRead(size_t loop) const
 		if (e->dead || dynamic_cast<const DiskNewtonIntegrator*>(e) || dynamic_cast<const InsertionSortCollider*>(e)
 		    || dynamic_cast<const ForceResetter*>(e))
 			continue; // known: they read no contact's outcome (the collider writes only the bodies)
-		if (dynamic_cast<const PlaneShearController*>(e) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) continue;
+		if (dynamic_cast<const PlaneShearController*>(e) && static_cast<const DiskContactLoop*>(engines[loop].get())->sumStress) continue;
 		if (const auto* layers = dynamic_cast<const LayerStressIntegrator*>(e)) {
 			if (layers->samplesNow()) return true;
 			continue;
