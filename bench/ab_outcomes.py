@@ -16,9 +16,9 @@ args = [int(a) for a in sys.argv[1:]]
 if not args:
     raise SystemExit('usage: bench/ab_outcomes.py N [SEGMENTS] [STEPS] [WARM]')
 n, segments, steps, warm = args + [10, 1000, 3000][len(args) - 1:]
-for name, value, ok in (('N', n, n >= 2), ('SEGMENTS', segments, segments >= 1), ('STEPS', steps, steps >= 1), ('WARM', warm, warm >= 0)):
-    if not ok:
-        raise SystemExit(f'ab_outcomes: {name} = {value}: allowed >= {2 if name == "N" else 1 if name != "WARM" else 0}')
+for name, value, least in (('N', n, 2), ('SEGMENTS', segments, 1), ('STEPS', steps, 1), ('WARM', warm, 0)):
+    if value < least:
+        raise SystemExit(f'ab_outcomes: {name} = {value}: allowed >= {least}')
 cell = load_cell(n)
 order_disks(cell, 'saved')
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'])
