@@ -275,6 +275,7 @@ void LeanState::reorder(bool byContacts)
 	permute(disks);
 	permute(motion);
 	permute(parts);
+	if (boxes.size() == n) permute(boxes);
 	permute(bodyOf); // not the loads: the contact step reorders before it sets them anew, and no older loads are used
 	slotsMoved = 0;
 	for (size_t k = 0; k < n; k++)

@@ -8,6 +8,8 @@
 #pragma once
 
 #include "CohesiveTensile.hpp"
+#include "PeriodicGridCollider.hpp"
+#include "box_pairs_kernel.h"
 #include "prefetch_bodies.h"
 
 #include <core/Interaction.hpp>
@@ -116,8 +118,12 @@ struct LeanState {
 		shared_ptr<Material>      material; // held, so that a replaced material's address is never its successor's
 		const CohesiveTensileMat* cohesive = nullptr; // material as a CohesiveTensileMat (cast when material changed)
 		bool                      sphere   = false;
+		bool                      gridBody = false; // PeriodicGridCollider::gridBody: a standalone, bounded sphere
+		decltype(Body::groupMask) mask     = 0;
 	};
 	std::vector<Parts> parts; // by slot
+	std::vector<box_pairs::Box<Real>> boxes; // by slot: the boxes of the last gridRun
+	long                              boxesIter = -1; // its step
 	long   firstBoxIter  = -1; // Bound::lastUpdateIter of the first body with a box, when the bodies were read
 	Real   boxHalfWidthMax = 0; // the largest half-width of a box along any axis, without its sweep, when they were read
 
@@ -132,14 +138,22 @@ struct LeanState {
 	void readBoxes(Scene* scene);
 	void followContainer(Scene* scene);
 	// a body's box -> its motion (first: the first body with a box, whose box says when the boxes were made)
-	void readBox(Motion& m, const Bound& bound, bool first)
+	void readBox(Motion& m, const Bound& bound, bool first) { readBox(m, bound.min, bound.max, bound.refPos, bound.sweepLength, bound.lastUpdateIter, first); }
+	void readBox(Motion& m, const Vector3r& min, const Vector3r& max, const Vector3r& refPos, Real sweep, long iter, bool first)
 	{
-		m.refPos           = bound.refPos;
-		m.sweep            = bound.sweepLength;
-		const Real halfWidth = 0.5 * (bound.max - bound.min).maxCoeff() - bound.sweepLength;
+		m.refPos             = refPos;
+		m.sweep              = sweep;
+		const Real halfWidth = 0.5 * (max - min).maxCoeff() - sweep;
 		boxHalfWidthMax      = first ? halfWidth : math::max(boxHalfWidthMax, halfWidth);
-		if (first) firstBoxIter = bound.lastUpdateIter;
+		if (first) firstBoxIter = iter;
 	}
+	// PeriodicGridCollider's run on the arrays (false, nothing done: a body it cannot box, which YADE's objects then
+	// handle): each body's box from its position, the container's pairs made to follow, the sort if due. The boxes
+	// stay in the arrays until the next write-back (writeBoxes); the entries are left to followContainer.
+	bool gridRun(Scene* scene, PeriodicGridCollider& collider);
+	// the boxes of the last gridRun -> the bodies' Bound objects (min, max, refPos, sweepLength, lastUpdateIter)
+	void writeBoxes(Scene* scene);
+	bool boxesUnwritten = false; // gridRun made boxes that the Bound objects do not hold yet
 	// disks and motion -> State
 	[[gnu::always_inline]] void writeBodies(Scene* scene) const;
 	// contacts and outcomes -> ScGeom and CohesiveTensilePhys, made for the contacts that have none yet (the outcomes
@@ -226,6 +240,8 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		const auto*     sphere  = dynamic_cast<const Sphere*>(b->shape.get());
 		Parts&          q       = parts[k];
 		q.sphere                = sphere;
+		q.mask                  = b->groupMask;
+		q.gridBody              = PeriodicGridCollider::gridBody(*b);
 		if (q.material != b->material) {
 			q.material = b->material;
 			q.cohesive = dynamic_cast<const CohesiveTensileMat*>(b->material.get());

@@ -41,6 +41,7 @@ void LeanStep::readAll()
 void LeanStep::writeAll()
 {
 	state.writeBodies(scene);
+	state.writeBoxes(scene);
 	state.writeContacts(scene);
 	if (forcesResetDue) { // the reset ForceResetter left to this point (below)
 		scene->forces.reset(scene->iter);
@@ -111,7 +112,13 @@ bool LeanStep::runForeign(Engine& e)
 bool LeanStep::runCollider(Collider& collider)
 {
 	if (!collider.isActivated()) return false;
+	auto* grid = dynamic_cast<PeriodicGridCollider*>(&collider);
+	if (grid && state.gridRun(scene, *grid)) { // on the arrays: the bodies' objects neither read nor written
+		state.followContainer(scene);
+		return true;
+	}
 	state.writeBodies(scene); // it boxes the bodies where they are; their contacts' objects it does not read
+	state.writeBoxes(scene);  // the grid's boxes of an earlier run, which it may keep (a body it does not update)
 	collider.action();
 	state.readBoxes(scene);
 	state.followContainer(scene);

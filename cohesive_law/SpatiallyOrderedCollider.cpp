@@ -23,23 +23,36 @@ void SpatiallyOrderedCollider::action()
 {
 	checkParameters(); // before the collider changes anything
 	InsertionSortCollider::action();
-	if (sortPeriod == 0 || long(scene->interactions->size()) <= minInteractions) return;
-	if (lastSortIter >= 0 && scene->iter - lastSortIter < sortPeriod) return;
-	sortInteractions();
+	if (sortDue()) sortInteractions();
+}
+
+bool SpatiallyOrderedCollider::sortDue() const
+{
+	if (sortPeriod == 0 || long(scene->interactions->size()) <= minInteractions) return false;
+	return lastSortIter < 0 || scene->iter - lastSortIter >= sortPeriod;
 }
 
 void SpatiallyOrderedCollider::sortInteractions()
 {
 	checkParameters();
-	InteractionContainer&                container = *scene->interactions;
-	const std::vector<shared_ptr<Body>>& bodies    = scene->bodies->body;
-	lastSortIter                                   = scene->iter; // tried now, sorted or not
-	Real strip = stripHeight;
-	if (strip == 0) {
-		for (const auto& b : bodies)
-			if (b && b->bound) strip = math::max(strip, b->bound->max[1] - b->bound->min[1]);
-		if (strip == 0) return; // no boxes: nothing to order by
+	const std::vector<shared_ptr<Body>>& bodies = scene->bodies->body;
+	std::vector<Vector3r>                positions(bodies.size(), Vector3r::Zero());
+	Real                                 tallest = 0;
+	for (size_t id = 0; id < bodies.size(); id++) {
+		if (!bodies[id]) continue;
+		positions[id] = bodies[id]->state->pos;
+		if (bodies[id]->bound) tallest = math::max(tallest, bodies[id]->bound->max[1] - bodies[id]->bound->min[1]);
 	}
+	sortInteractionsBy(positions, tallest);
+}
+
+void SpatiallyOrderedCollider::sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox)
+{
+	checkParameters();
+	InteractionContainer& container = *scene->interactions;
+	lastSortIter                    = scene->iter; // tried now, sorted or not
+	const Real strip                = stripHeight != 0 ? stripHeight : tallestBox;
+	if (strip == 0) return; // no boxes: nothing to order by
 	sorts++;
 	// the first body's position, wrapped into the cell and unsheared (a sheared cell's strips are its rows)
 	const bool periodic = scene->isPeriodic;
@@ -52,8 +65,8 @@ void SpatiallyOrderedCollider::sortInteractions()
 	std::vector<Key> keys(n);
 	for (size_t i = 0; i < n; i++) {
 		const Interaction& I  = *container[i];
-		const Body*        b1 = Body::byId(std::min(I.getId1(), I.getId2()), scene).get();
-		Vector3r           p  = b1 ? b1->state->pos : Vector3r::Zero();
+		const size_t       id = size_t(std::min(I.getId1(), I.getId2()));
+		Vector3r           p  = id < positionById.size() ? positionById[id] : Vector3r::Zero();
 		if (periodic) p = scene->cell->wrapPt(scene->cell->unshearPt(p));
 		keys[i] = Key { long(std::floor(p[1] / strip)), p[0], i };
 	}

@@ -14,8 +14,14 @@ namespace yade {
 class SpatiallyOrderedCollider : public InsertionSortCollider {
 public:
 	void action() override;
-	// the sort itself (also from Python: sortInteractions())
+	// the sort itself (also from Python: sortInteractions()), by the bodies' positions and the strips of stripHeight (0:
+	// the tallest box)
 	void sortInteractions();
+	// the same by positions given by body id and the tallest box's height (for a caller that holds them: the lean
+	// path's arrays, whose bodies' objects are not current)
+	void sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox);
+	// whether the sort is due after a run of the collider at this step
+	bool sortDue() const;
 	void checkParameters() const; // std::invalid_argument (Python: ValueError) naming the attribute and its range
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpatiallyOrderedCollider, InsertionSortCollider,

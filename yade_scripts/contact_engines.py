@@ -15,7 +15,7 @@ from yade import O
 from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
-                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PlaneShearController, SpatiallyOrderedCollider)
+                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PeriodicGridCollider, PlaneShearController)
 
 
 def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress=False):
@@ -42,7 +42,7 @@ def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=Tru
         raise ValueError(f'sort_period = {sort_period!r} is out of range: must be an integer >= 0 (0: never sort)')
     newton = DiskNewtonIntegrator if lean else NewtonIntegrator
     return [ForceResetter(),
-            SpatiallyOrderedCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, targetInterv=COLLIDER_TARGET_INTERV,
+            PeriodicGridCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, targetInterv=COLLIDER_TARGET_INTERV,
                                      sortPeriod=sort_period, label='collider'),
             contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
