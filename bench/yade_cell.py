@@ -8,11 +8,11 @@ from contact_engines import cohesive_engines, scene_engines, set_engines
 from disks import disk
 
 
-def shear_cell(L, H, xy, disks, lean=True, own_arrays=True, verlet=0.1, sort_period=1000):
+def shear_cell(L, H, xy, disks, lean=True, own_arrays=True, verlet=0.1, sort_period=1000, grid=True):
     """disks: [(x, y, r, vx, vy, wz), ...], total velocities; returns the PlaneShearController. own_arrays: the lean
     engines inside a LeanStep (else at the top level, reading and writing YADE's objects every step). verlet: the collider's sweep distance
     in units of the smallest radius (the scenes' default 0.1). sort_period: steps between the collider's sorts of the
-    interactions into spatial order (0: never)."""
+    interactions into spatial order (0: never). grid: PeriodicGridCollider, else YADE's sweep and prune."""
     O.periodic = True
     # z: three disk diameters, as plane_shear.py (the collider wants a box under half the cell on every axis)
     O.cell.hSize = Matrix3(L, xy, 0, 0, H, 0, 0, 0, 3 * 2 * max(r for _, _, r, *_ in disks))
@@ -24,7 +24,8 @@ def shear_cell(L, H, xy, disks, lean=True, own_arrays=True, verlet=0.1, sort_per
         b.state.vel = Vector3(vx, vy, 0)
         b.state.angVel = Vector3(0, 0, wz)
     ctrl = PlaneShearController(pressure=1.0, gp=GP, shearRate=SHEAR_RATE)
-    set_engines(cohesive_engines(verlet_distance=-verlet, extra=[ctrl], lean=lean, sort_period=sort_period), own_arrays=own_arrays)
+    set_engines(cohesive_engines(verlet_distance=-verlet, extra=[ctrl], lean=lean, sort_period=sort_period, grid=grid),
+                own_arrays=own_arrays)
     O.dt = time_step()
     shear = Matrix3(0, SHEAR_RATE, 0, 0, 0, 0, 0, 0, 0)
     O.cell.velGrad = shear

@@ -19,30 +19,23 @@ bool LeanState::gridRun(Scene* scene, PeriodicGridCollider& collider)
 	}
 	const PeriodicGridCollider::Run run  = collider.beginRun(rMin);
 	const Cell&                     cell = *scene->cell;
-	using Box                            = PeriodicGridCollider::Box;
 	boxes.resize(n);
-	std::vector<Box>                        boxById(n);
-	std::vector<char>                       active(n, 0);
-	std::vector<PeriodicGridCollider::Mask> maskById(n, 0);
-	std::vector<Vector3r>                   positionById(n, Vector3r::Zero());
+	std::vector<int>                        ids(n, -1);
+	std::vector<PeriodicGridCollider::Mask> masks(n, 0);
 	Real                                    tallest = 0;
-	bool                                    first   = true;
-	for (size_t id = 0; id < n; id++) { // by id, as readBox over the bodies
-		const Body::id_t k = slotOf[id];
-		const Disk&      d = disks[k];
+	bool                                    first   = true; // every box is made now: which is first does not matter
+	for (size_t k = 0; k < n; k++) { // by slot: the arrays in order
+		const Disk& d = disks[k];
 		if (d.radius < 0) continue;
-		Motion&        m   = motion[k];
+		Motion&        m = motion[k];
 		const Vector3r pos(d.x, d.y, m.z);
-		const Box      box = PeriodicGridCollider::sphereBox(cell, pos, d.radius, run.enlarge, run.sweep);
-		const Vector3r min(box.min[0], box.min[1], box.min[2]), max(box.max[0], box.max[1], box.max[2]);
+		boxes[k] = PeriodicGridCollider::sphereBox(run, cell.unshearPt(pos), d.radius);
+		const Vector3r min(boxes[k].min[0], boxes[k].min[1], boxes[k].min[2]), max(boxes[k].max[0], boxes[k].max[1], boxes[k].max[2]);
 		readBox(m, min, max, pos, run.sweep, scene->iter, first);
-		first            = false;
-		boxes[k]         = box;
-		boxById[id]      = box;
-		active[id]       = 1;
-		maskById[id]     = parts[k].mask;
-		positionById[id] = pos;
-		tallest          = math::max(tallest, max[1] - min[1]);
+		first    = false;
+		ids[k]   = int(bodyOf[k]);
+		masks[k] = parts[k].mask;
+		tallest  = math::max(tallest, max[1] - min[1]);
 	}
 	// the entries as the container's pairs (an id beyond the bodies has no slot: the interaction's own, -1 none)
 	std::vector<box_pairs::Existing> existing(pairs.size());
@@ -56,7 +49,13 @@ bool LeanState::gridRun(Scene* scene, PeriodicGridCollider& collider)
 		// began since the last write-back has none yet, and its boxes overlap all the same
 		existing[i] = box_pairs::Existing { id(p.slot1, false), id(p.slot2, true), p.real || handles[i].geom };
 	}
-	collider.collide(boxById, active, maskById, existing);
+	collider.collide(boxes, ids, masks, existing);
+	std::vector<Vector3r> positionById; // for the sort, if it is due
+	if (collider.sortDue()) {
+		positionById.assign(n, Vector3r::Zero());
+		for (size_t k = 0; k < n; k++)
+			if (disks[k].radius >= 0) positionById[bodyOf[k]] = Vector3r(disks[k].x, disks[k].y, motion[k].z);
+	}
 	collider.endRun(&positionById, tallest);
 	boxesIter      = scene->iter;
 	boxesUnwritten = true;

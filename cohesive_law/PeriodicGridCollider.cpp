@@ -24,23 +24,22 @@ bool PeriodicGridCollider::gridApplies() const
 	return functors.size() == 1 && dynamic_cast<const Bo1_Sphere_Aabb*>(functors[0].get());
 }
 
-PeriodicGridCollider::Box PeriodicGridCollider::sphereBox(const Cell& cell, const Vector3r& pos, Real radius, Real enlarge, Real sweep)
+PeriodicGridCollider::Box PeriodicGridCollider::sphereBox(const Run& run, const Vector3r& unsheared, Real radius)
 {
 	// Bo1_Sphere_Aabb::go in a periodic cell
-	Vector3r halfSize = (enlarge > 0 ? enlarge : 1.) * Vector3r(radius, radius, radius);
-	if (cell.hasShear()) { // large enough for the sphere in the sheared (parallelepiped) cell
-		const Vector3r  refHalfSize(halfSize);
-		const Vector3r& cos = cell.getCos();
+	Vector3r halfSize = (run.enlarge > 0 ? run.enlarge : 1.) * Vector3r(radius, radius, radius);
+	if (run.shear) { // large enough for the sphere in the sheared (parallelepiped) cell
+		const Vector3r refHalfSize(halfSize);
 		for (int i = 0; i < 3; i++) {
 			const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-			halfSize[i1] += .5 * refHalfSize[i1] * (1 / cos[i] - 1);
-			halfSize[i2] += .5 * refHalfSize[i2] * (1 / cos[i] - 1);
+			halfSize[i1] += .5 * refHalfSize[i1] * run.skew[i];
+			halfSize[i2] += .5 * refHalfSize[i2] * run.skew[i];
 		}
 	}
-	Vector3r min = cell.unshearPt(pos) - halfSize, max = cell.unshearPt(pos) + halfSize;
-	if (sweep > 0) { // BoundDispatcher::processBody
-		min -= Vector3r(sweep, sweep, sweep);
-		max += Vector3r(sweep, sweep, sweep);
+	Vector3r min = unsheared - halfSize, max = unsheared + halfSize;
+	if (run.sweep > 0) { // BoundDispatcher::processBody
+		min -= Vector3r(run.sweep, run.sweep, run.sweep);
+		max += Vector3r(run.sweep, run.sweep, run.sweep);
 	}
 	return Box { { min[0], min[1], min[2] }, { max[0], max[1], max[2] } };
 }
@@ -64,20 +63,22 @@ PeriodicGridCollider::Run PeriodicGridCollider::beginRun(Real smallestRadius)
 	gridStride = verletDist > 0; // InsertionSortCollider's strideActive, private to it
 	if (gridStride) newton->updatingDispFactor = updatingDispFactor;
 	const auto* bo1 = static_cast<const Bo1_Sphere_Aabb*>(boundDispatcher->functors[0].get());
-	return Run { gridStride ? verletDist : Real(0), bo1->aabbEnlargeFactor };
+	const Cell&     cell = *scene->cell;
+	const Vector3r& cos  = cell.getCos();
+	return Run { gridStride ? verletDist : Real(0), bo1->aabbEnlargeFactor, cell.hasShear(), Vector3r(1 / cos[0] - 1, 1 / cos[1] - 1, 1 / cos[2] - 1) };
 }
 
 void PeriodicGridCollider::collide(
-        const std::vector<Box>& boxById, const std::vector<char>& active, const std::vector<Mask>& maskById, const std::vector<box_pairs::Existing>& existing)
+        const std::vector<Box>& boxes, const std::vector<int>& ids, const std::vector<Mask>& masks, const std::vector<box_pairs::Existing>& existing)
 {
 	const Vector3r& size       = scene->cell->getSize();
 	const Real      cellSize[3] = { size[0], size[1], size[2] };
 	// Collider::mayCollide for standalone bodies: a mask in common, unless the same mask within avoidSelfInteractionMask
 	const auto may = [&](size_t i, size_t j) {
-		const Mask a = maskById[i], b = maskById[j];
+		const Mask a = masks[i], b = masks[j];
 		return (a & b) != 0 && !(a == b && (a & avoidSelfInteractionMask) != 0);
 	};
-	const box_pairs::Plan plan      = box_pairs::plan_pairs(boxById, active, cellSize, Real(overlapTolerance), may, existing);
+	const box_pairs::Plan plan      = box_pairs::plan_pairs(boxes, ids, cellSize, Real(overlapTolerance), may, existing);
 	InteractionContainer& container = *scene->interactions;
 	for (const size_t k : plan.erase) // decreasing: an erase moves the last interaction into the gap, never one still to erase
 		if (!container.erase(existing[k].id1, existing[k].id2, int(k)))
@@ -131,13 +132,13 @@ void PeriodicGridCollider::action()
 	boundDispatcher->action();
 	const size_t      n = bodies.size();
 	std::vector<Box>  boxes(n);
-	std::vector<char> active(n, 0);
+	std::vector<int>  ids(n, -1);
 	std::vector<Mask> masks(n, 0);
 	for (size_t id = 0; id < n; id++) {
 		if (!bodies[id]) continue;
 		const Bound& bound = *bodies[id]->bound;
 		boxes[id]          = Box { { bound.min[0], bound.min[1], bound.min[2] }, { bound.max[0], bound.max[1], bound.max[2] } };
-		active[id]         = 1;
+		ids[id]            = int(id);
 		masks[id]          = bodies[id]->groupMask;
 	}
 	InteractionContainer&            container = *scene->interactions;
@@ -146,7 +147,7 @@ void PeriodicGridCollider::action()
 		const Interaction& I = *container[k];
 		existing[k]          = box_pairs::Existing { I.getId1(), I.getId2(), I.isReal() };
 	}
-	collide(boxes, active, masks, existing);
+	collide(boxes, ids, masks, existing);
 	endRun(nullptr, 0);
 }
 

@@ -31,17 +31,20 @@ public:
 	// the scene-wide conditions: periodic, no body redirection, every box swept alike (targetInterv <= 0, every bound
 	// updated), Bo1_Sphere_Aabb the only bound functor
 	bool gridApplies() const;
-	// Bo1_Sphere_Aabb's box of a sphere and BoundDispatcher's sweep, the same arithmetic
-	static Box sphereBox(const Cell& cell, const Vector3r& pos, Real radius, Real enlarge, Real sweep);
 	struct Run {
-		Real sweep, enlarge; // each box's sweep length, Bo1_Sphere_Aabb.aabbEnlargeFactor
+		Real     sweep, enlarge; // each box's sweep length, Bo1_Sphere_Aabb.aabbEnlargeFactor
+		bool     shear;          // Cell::hasShear: the boxes enlarged for the parallelepiped
+		Vector3r skew;           // 1 / Cell::getCos() - 1, by axis (Bo1_Sphere_Aabb computes it for each body)
 	};
+	// Bo1_Sphere_Aabb's box of a sphere and BoundDispatcher's sweep, the same arithmetic (unsheared: Cell::unshearPt of
+	// the sphere's position)
+	static Box sphereBox(const Run& run, const Vector3r& unsheared, Real radius);
 	// InsertionSortCollider::action's bookkeeping before it sorts (counters, verletDist from the smallest sphere radius
 	// when it is negative, the integrator's stride)
 	Run beginRun(Real smallestRadius);
-	// the container made to hold every overlapping pair of active bodies (by id) and the existing pairs marked kept:
-	// the others erased, the new ones appended (their image in cellDist)
-	void collide(const std::vector<Box>& boxById, const std::vector<char>& active, const std::vector<Mask>& maskById,
+	// the container made to hold every overlapping pair and the existing pairs marked kept: the others erased, the new
+	// ones appended (their image in cellDist). boxes[k] and masks[k] are body ids[k]'s (-1: none), in any order.
+	void collide(const std::vector<Box>& boxes, const std::vector<int>& ids, const std::vector<Mask>& masks,
 	             const std::vector<box_pairs::Existing>& existing);
 	// after collide: the sort into spatial order if it is due (positions by body id), the counters
 	void endRun(const std::vector<Vector3r>* positionById, Real tallestBox);

@@ -61,25 +61,29 @@ struct Existing {
 };
 
 struct Plan {
-	std::vector<NewPair> add;   // the overlapping pairs the container lacks, in a fixed order (by id1, then the grid)
+	std::vector<NewPair> add;   // the overlapping pairs the container lacks, in a fixed order (the grid's)
 	std::vector<size_t>  erase; // the indices of the existing pairs to erase: not overlapping and not kept, decreasing
 	size_t               overlapping = 0;
 };
 
-// The pairs of the boxes of active bodies that overlap (may(i, j) also true), against the existing ones. The grid bins
-// the boxes' centres, wrapped into the cell, in the xy plane only (a 2D scene's boxes all overlap along z, which is
-// tested as the others); a bin is at least as wide as the widest box, so that only neighbouring bins can overlap.
-// size: the cell's size. The outcome depends only on the boxes by id, not on the order of anything else.
+// The pairs of boxes that overlap (and may(k, l) of their indices), against the existing pairs. boxes[k] is the box of
+// body ids[k] (-1: no body); the indices are the caller's order (a LeanState's slots, or the ids themselves), and the
+// outcome depends only on the boxes by id, not on that order. The grid bins the boxes' centres, wrapped into the cell,
+// in the xy plane only (a 2D scene's boxes all overlap along z, which is tested as the others); a bin is at least as
+// wide as the widest box, so that only neighbouring bins can overlap. size: the cell's size.
 template <class T, class May>
-Plan plan_pairs(const std::vector<Box<T>>& boxes, const std::vector<char>& active, const T size[3], T tol, May&& may, const std::vector<Existing>& existing)
+Plan plan_pairs(const std::vector<Box<T>>& boxes, const std::vector<int>& ids, const T size[3], T tol, May&& may, const std::vector<Existing>& existing)
 {
 	const size_t n          = boxes.size();
 	const T      invSize[3] = { T(1) / size[0], T(1) / size[1], T(1) / size[2] };
 	T            widest[2]  = { 0, 0 };
-	for (size_t i = 0; i < n; i++)
-		if (active[i])
+	int          lastId     = -1;
+	for (size_t k = 0; k < n; k++)
+		if (ids[k] >= 0) {
+			lastId = std::max(lastId, ids[k]);
 			for (int a = 0; a < 2; a++)
-				widest[a] = std::max(widest[a], boxes[i].max[a] - boxes[i].min[a]);
+				widest[a] = std::max(widest[a], boxes[k].max[a] - boxes[k].min[a]);
+		}
 	int bins[2];
 	for (int a = 0; a < 2; a++) { // the bin wider than the widest box by a margin for the tolerance and the wrap's round-off
 		const T   width = widest[a] + (8 * tol + T(1e-9)) * size[a];
@@ -94,33 +98,64 @@ Plan plan_pairs(const std::vector<Box<T>>& boxes, const std::vector<char>& activ
 		for (int a = 0; a < 2; a++)
 			bins[a] = std::max(1, int(std::floor(bins[a] * f)));
 	}
-	const auto binOf = [&](size_t i, int a) {
-		const T c = T(0.5) * (boxes[i].min[a] + boxes[i].max[a]);
-		const T w = c - size[a] * std::floor(c * invSize[a]);
-		return std::min(bins[a] - 1, std::max(0, int(w * invSize[a] * bins[a])));
+	// each box's centre wrapped into the cell, and its bin
+	struct Placed {
+		T   cx, cy, hx, hy; // the centre and the half widths, in the xy plane
+		int id;
+		int index;
 	};
-	// the bodies by bin (in id order within a bin)
 	const size_t        nBins = size_t(bins[0]) * size_t(bins[1]);
 	std::vector<size_t> start(nBins + 1, 0), bin(n, 0);
-	for (size_t i = 0; i < n; i++)
-		if (active[i]) {
-			bin[i] = size_t(binOf(i, 1)) * bins[0] + size_t(binOf(i, 0));
-			start[bin[i] + 1]++;
+	std::vector<Placed> placed(n);
+	for (size_t k = 0; k < n; k++) {
+		if (ids[k] < 0) continue;
+		T   c[2], h[2];
+		int b[2];
+		for (int a = 0; a < 2; a++) {
+			const T mid = T(0.5) * (boxes[k].min[a] + boxes[k].max[a]);
+			c[a]        = mid - size[a] * std::floor(mid * invSize[a]);
+			h[a]        = T(0.5) * (boxes[k].max[a] - boxes[k].min[a]);
+			b[a]        = std::min(bins[a] - 1, std::max(0, int(c[a] * invSize[a] * bins[a])));
 		}
+		placed[k] = Placed { c[0], c[1], h[0], h[1], ids[k], int(k) };
+		bin[k]    = size_t(b[1]) * bins[0] + size_t(b[0]);
+		start[bin[k] + 1]++;
+	}
 	for (size_t b = 0; b < nBins; b++)
 		start[b + 1] += start[b];
-	std::vector<int>    inBin(start[nBins]);
-	std::vector<size_t> fill(start.begin(), start.end() - 1);
-	for (size_t i = 0; i < n; i++)
-		if (active[i]) inBin[fill[bin[i]]++] = int(i);
+	// the boxes in bin order, by id within a bin (whatever the caller's order), so that a bin's neighbours are read from
+	// nearby memory
+	std::vector<Placed> byBin(start[nBins]);
+	{
+		std::vector<size_t> fill(start.begin(), start.end() - 1);
+		for (size_t k = 0; k < n; k++)
+			if (ids[k] >= 0) byBin[fill[bin[k]]++] = placed[k];
+		for (size_t b = 0; b < nBins; b++)
+			std::sort(byBin.begin() + start[b], byBin.begin() + start[b + 1], [](const Placed& p, const Placed& q) { return p.id < q.id; });
+	}
+	std::vector<Box<T>> boxByBin(byBin.size());
+	for (size_t s = 0; s < byBin.size(); s++)
+		boxByBin[s] = boxes[byBin[s].index];
+	// a pair whose centres are further apart along x or y (the nearest images) than its half widths plus this cannot
+	// overlap under overlap_periodic's tolerance: it is left out before that test (the margin covers the wrap's round-off)
+	const T    margin[2] = { (4 * tol + T(1e-9)) * size[0], (4 * tol + T(1e-9)) * size[1] };
+	const auto apart     = [&](const Placed& p, const Placed& q) {
+                for (int a = 0; a < 2; a++) {
+                        T d = std::abs(a == 0 ? p.cx - q.cx : p.cy - q.cy);
+                        d   = std::min(d, size[a] - d);
+                        if (d > (a == 0 ? p.hx + q.hx : p.hy + q.hy) + margin[a]) return true;
+                }
+                return false;
+	};
 	// the existing pairs by their smaller id, to be matched
-	std::vector<size_t> rowStart(n + 1, 0);
-	const auto          valid = [n](const Existing& e) { return e.id1 >= 0 && e.id2 >= 0 && size_t(e.id1) < n && size_t(e.id2) < n && e.id1 != e.id2; };
+	const size_t        nIds  = size_t(lastId + 1);
+	const auto          valid = [nIds](const Existing& e) { return e.id1 >= 0 && e.id2 >= 0 && size_t(e.id1) < nIds && size_t(e.id2) < nIds && e.id1 != e.id2; };
+	std::vector<size_t> rowStart(nIds + 1, 0);
 	for (const Existing& e : existing)
 		if (valid(e)) rowStart[std::min(e.id1, e.id2) + 1]++;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < nIds; i++)
 		rowStart[i + 1] += rowStart[i];
-	std::vector<size_t> row(rowStart[n]);
+	std::vector<size_t> row(rowStart[nIds]);
 	std::vector<size_t> rowFill(rowStart.begin(), rowStart.end() - 1);
 	for (size_t k = 0; k < existing.size(); k++)
 		if (valid(existing[k])) row[rowFill[std::min(existing[k].id1, existing[k].id2)]++] = k;
@@ -139,28 +174,31 @@ Plan plan_pairs(const std::vector<Box<T>>& boxes, const std::vector<char>& activ
 		out[2] = (k + 1) % bins[a];
 		return 3;
 	};
-	for (size_t i = 0; i < n; i++) {
-		if (!active[i]) continue;
+	for (size_t b0 = 0; b0 < nBins; b0++) {
 		int       nx[3], ny[3];
-		const int cx = neighbours(int(bin[i] % bins[0]), 0, nx), cy = neighbours(int(bin[i] / bins[0]), 1, ny);
-		for (int y = 0; y < cy; y++)
-			for (int x = 0; x < cx; x++) {
-				const size_t b = size_t(ny[y]) * bins[0] + size_t(nx[x]);
-				for (size_t s = start[b]; s < start[b + 1]; s++) {
-					const int j = inBin[s];
-					if (size_t(j) <= i || !may(i, size_t(j))) continue;
-					NewPair p { int(i), j, { 0, 0, 0 } };
-					if (!overlap_periodic(boxes[i], boxes[j], invSize, tol, p.periods)) continue;
-					plan.overlapping++;
-					bool known = false;
-					for (size_t r = rowStart[i]; r < rowStart[i + 1] && !known; r++)
-						if (std::max(existing[row[r]].id1, existing[row[r]].id2) == j) {
-							matched[row[r]] = 1;
-							known           = true;
-						}
-					if (!known) plan.add.push_back(p);
+		const int cx = neighbours(int(b0 % bins[0]), 0, nx), cy = neighbours(int(b0 / bins[0]), 1, ny);
+		for (size_t s = start[b0]; s < start[b0 + 1]; s++) {
+			const Placed& p = byBin[s];
+			for (int y = 0; y < cy; y++)
+				for (int x = 0; x < cx; x++) {
+					const size_t b = size_t(ny[y]) * bins[0] + size_t(nx[x]);
+					for (size_t t = start[b]; t < start[b + 1]; t++) {
+						const Placed& q = byBin[t];
+						// each pair once, from its smaller id, whose box is body 1's (as YADE's collider orders them)
+						if (q.id <= p.id || apart(p, q) || !may(size_t(p.index), size_t(q.index))) continue;
+						NewPair pair { p.id, q.id, { 0, 0, 0 } };
+						if (!overlap_periodic(boxByBin[s], boxByBin[t], invSize, tol, pair.periods)) continue;
+						plan.overlapping++;
+						bool known = false;
+						for (size_t r = rowStart[p.id]; r < rowStart[p.id + 1] && !known; r++)
+							if (std::max(existing[row[r]].id1, existing[row[r]].id2) == q.id) {
+								matched[row[r]] = 1;
+								known           = true;
+							}
+						if (!known) plan.add.push_back(pair);
+					}
 				}
-			}
+		}
 	}
 	for (size_t k = existing.size(); k-- > 0;)
 		if (!matched[k] && !existing[k].keep) plan.erase.push_back(k);

@@ -15,7 +15,8 @@ from yade import O
 from yade.minieigenHP import Vector3
 from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
-                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PeriodicGridCollider, PlaneShearController)
+                          Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PeriodicGridCollider, PlaneShearController,
+                          SpatiallyOrderedCollider)
 
 
 def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress=False):
@@ -34,16 +35,21 @@ def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress
 COLLIDER_TARGET_INTERV = -1
 
 
-def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False, sort_period=1000):
+def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=True, extrapolate_rate=False, sort_period=1000,
+                     grid=True):
     """ForceResetter, collider, contact loop, any extra engines (before integration), Newton without damping.
     sort_period: steps between two sorts of the interactions into spatial order (SpatiallyOrderedCollider; 0: never),
-    which keeps a long run's contact loop reading neighbouring disks one after the other."""
+    which keeps a long run's contact loop reading neighbouring disks one after the other. grid: the pairs found on a
+    grid (PeriodicGridCollider), else by YADE's sweep and prune (SpatiallyOrderedCollider): the same pairs."""
     if isinstance(sort_period, bool) or not isinstance(sort_period, int) or sort_period < 0:
         raise ValueError(f'sort_period = {sort_period!r} is out of range: must be an integer >= 0 (0: never sort)')
+    if not isinstance(grid, bool):
+        raise ValueError(f'grid = {grid!r} is out of range: must be True (PeriodicGridCollider) or False (SpatiallyOrderedCollider)')
     newton = DiskNewtonIntegrator if lean else NewtonIntegrator
+    collider = PeriodicGridCollider if grid else SpatiallyOrderedCollider
     return [ForceResetter(),
-            PeriodicGridCollider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, targetInterv=COLLIDER_TARGET_INTERV,
-                                     sortPeriod=sort_period, label='collider'),
+            collider([Bo1_Sphere_Aabb()], verletDist=verlet_distance, targetInterv=COLLIDER_TARGET_INTERV,
+                     sortPeriod=sort_period, label='collider'),
             contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
             newton(damping=0, gravity=Vector3(*gravity), label='newton')]

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <random>
@@ -56,6 +57,14 @@ Pairs added(const bp::Plan& plan)
 }
 
 const auto always = [](size_t, size_t) { return true; };
+
+std::vector<int> identity(size_t n)
+{
+	std::vector<int> ids(n);
+	for (size_t k = 0; k < n; k++)
+		ids[k] = int(k);
+	return ids;
+}
 } // namespace
 
 TEST(BoxPairs, ImageAcrossTheBoundaryIsTheShiftOfTheSecondBody)
@@ -83,7 +92,7 @@ TEST(BoxPairs, GridFindsEveryOverlappingPairWithItsImage)
 		const std::vector<Box> boxes = randomBoxes(400, size, 0.2, 0.7, seed);
 		const Pairs            truth = everyPair(boxes, size, 1e-7);
 		ASSERT_GT(truth.size(), 100u);
-		const bp::Plan plan = bp::plan_pairs(boxes, std::vector<char>(boxes.size(), 1), size, 1e-7, always, {});
+		const bp::Plan plan = bp::plan_pairs(boxes, identity(boxes.size()), size, 1e-7, always, {});
 		EXPECT_EQ(added(plan), truth) << "seed " << seed;
 		EXPECT_EQ(plan.overlapping, truth.size());
 	}
@@ -93,7 +102,7 @@ TEST(BoxPairs, SmallCellWithFewerThanThreeBinsFindsEveryPair)
 {
 	const double           size[3] = { 3, 2.2, 4 };
 	const std::vector<Box> boxes   = randomBoxes(30, size, 0.3, 0.5, 7);
-	const bp::Plan         plan    = bp::plan_pairs(boxes, std::vector<char>(boxes.size(), 1), size, 1e-7, always, {});
+	const bp::Plan         plan    = bp::plan_pairs(boxes, identity(boxes.size()), size, 1e-7, always, {});
 	EXPECT_EQ(added(plan), everyPair(boxes, size, 1e-7));
 }
 
@@ -104,23 +113,23 @@ TEST(BoxPairs, BoxesJustTouchingWithinTheToleranceOverlapAcrossBinBoundaries)
 	std::vector<Box> boxes;
 	for (int i = 0; i < 10; i++)
 		boxes.push_back(box(0.5 + i, 5, 0.5 - 1e-10, 0.5));
-	const bp::Plan plan = bp::plan_pairs(boxes, std::vector<char>(boxes.size(), 1), size, 1e-7, always, {});
+	const bp::Plan plan = bp::plan_pairs(boxes, identity(boxes.size()), size, 1e-7, always, {});
 	EXPECT_EQ(plan.add.size(), 10u); // 9 neighbours and the pair across the end
 	EXPECT_EQ(added(plan), everyPair(boxes, size, 1e-7));
 }
 
-TEST(BoxPairs, InactiveBodiesAndRefusedPairsAreLeftOut)
+TEST(BoxPairs, MissingBodiesAndRefusedPairsAreLeftOut)
 {
 	const double           size[3] = { 20, 13, 4 };
 	const std::vector<Box> boxes   = randomBoxes(300, size, 0.3, 0.7, 3);
-	std::vector<char>      active(boxes.size(), 1);
+	std::vector<int>       ids     = identity(boxes.size());
 	for (size_t i = 0; i < boxes.size(); i += 3)
-		active[i] = 0;
+		ids[i] = -1;
 	const auto     odd  = [](size_t i, size_t j) { return (i + j) % 2 == 1; };
-	const bp::Plan plan = bp::plan_pairs(boxes, active, size, 1e-7, odd, {});
+	const bp::Plan plan = bp::plan_pairs(boxes, ids, size, 1e-7, odd, {});
 	Pairs          truth;
 	for (const auto& [ij, p] : everyPair(boxes, size, 1e-7))
-		if (active[ij.first] && active[ij.second] && odd(ij.first, ij.second)) truth[ij] = p;
+		if (ids[ij.first] >= 0 && ids[ij.second] >= 0 && odd(ij.first, ij.second)) truth[ij] = p;
 	EXPECT_EQ(added(plan), truth);
 }
 
@@ -143,9 +152,32 @@ TEST(BoxPairs, ExistingPairsAreKeptErasedOrAddedByOverlap)
 	existing.push_back({ apart[0].first, apart[0].second, true });
 	existing.push_back({ apart[1].first, apart[1].second, false });
 	existing.push_back({ 5, -1, false });
-	const bp::Plan plan = bp::plan_pairs(boxes, std::vector<char>(boxes.size(), 1), size, 1e-7, always, existing);
+	const bp::Plan plan = bp::plan_pairs(boxes, identity(boxes.size()), size, 1e-7, always, existing);
 	EXPECT_EQ(plan.add.size(), truth.size() - known);
 	for (const bp::NewPair& p : plan.add)
 		EXPECT_TRUE(truth.count({ p.id1, p.id2 }));
 	EXPECT_EQ(plan.erase, (std::vector<size_t> { known + 2, known + 1 })); // decreasing; the kept one stays
+}
+
+TEST(BoxPairs, OutcomeDependsOnTheBoxesByIdNotOnTheCallersOrder)
+{
+	// the same bodies given in a shuffled order (a LeanState's slots): the same pairs, images, order and erasures
+	const double           size[3] = { 20, 13, 4 };
+	const std::vector<Box> boxes   = randomBoxes(300, size, 0.3, 0.7, 5);
+	std::vector<int>       order   = identity(boxes.size());
+	std::shuffle(order.begin(), order.end(), std::mt19937(9));
+	std::vector<Box> shuffled;
+	for (const int id : order)
+		shuffled.push_back(boxes[id]);
+	const std::vector<bp::Existing> existing { { 3, 17, false }, { 40, 2, true }, { 8, 9, false } };
+	const bp::Plan a = bp::plan_pairs(boxes, identity(boxes.size()), size, 1e-7, always, existing);
+	const bp::Plan b = bp::plan_pairs(shuffled, order, size, 1e-7, always, existing);
+	ASSERT_EQ(a.add.size(), b.add.size());
+	for (size_t k = 0; k < a.add.size(); k++) {
+		EXPECT_EQ(a.add[k].id1, b.add[k].id1);
+		EXPECT_EQ(a.add[k].id2, b.add[k].id2);
+		for (int axis = 0; axis < 3; axis++)
+			EXPECT_EQ(a.add[k].periods[axis], b.add[k].periods[axis]);
+	}
+	EXPECT_EQ(a.erase, b.erase);
 }
