@@ -148,8 +148,8 @@ struct LeanState {
 		if (first) firstBoxIter = iter;
 	}
 	// PeriodicGridCollider's run on the arrays (false, nothing done: a body it cannot box, which YADE's objects then
-	// handle): each body's box from its position, the container's pairs made to follow, the sort if due. The boxes
-	// stay in the arrays until the next write-back (writeBoxes); the entries are left to followContainer.
+	// handle): each body's box from its position, the container's pairs made to follow, the sort if due, and the
+	// entries after them. The boxes stay in the arrays until the next write-back (writeBoxes).
 	bool gridRun(Scene* scene, PeriodicGridCollider& collider);
 	// the boxes of the last gridRun -> the bodies' Bound objects (min, max, refPos, sweepLength, lastUpdateIter)
 	void writeBoxes(Scene* scene);

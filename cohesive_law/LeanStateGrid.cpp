@@ -50,13 +50,26 @@ bool LeanState::gridRun(Scene* scene, PeriodicGridCollider& collider)
 		existing[i] = box_pairs::Existing { id(p.slot1, false), id(p.slot2, true), p.real || handles[i].geom };
 	}
 	collider.collide(boxes, ids, masks, existing);
-	std::vector<Vector3r> positionById; // for the sort, if it is due
-	if (collider.sortDue()) {
-		positionById.assign(n, Vector3r::Zero());
+	collider.endRun();
+	followContainer(scene);
+	if (collider.sortDue()) { // the entries follow the sort's permutation (followContainer would look each one up)
+		std::vector<Vector3r> positionById(n, Vector3r::Zero());
 		for (size_t k = 0; k < n; k++)
 			if (disks[k].radius >= 0) positionById[bodyOf[k]] = Vector3r(disks[k].x, disks[k].y, motion[k].z);
+		const std::vector<size_t> from = collider.sortInteractionsBy(positionById, tallest);
+		if (!from.empty()) {
+			const auto permute = [&](auto& array) {
+				std::remove_reference_t<decltype(array)> moved(array.size());
+				for (size_t k = 0; k < from.size(); k++)
+					moved[k] = std::move(array[from[k]]);
+				array.swap(moved);
+			};
+			permute(pairs);
+			permute(contacts);
+			permute(outcomes);
+			permute(handles);
+		}
 	}
-	collider.endRun(&positionById, tallest);
 	boxesIter      = scene->iter;
 	boxesUnwritten = true;
 	return true;

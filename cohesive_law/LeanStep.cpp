@@ -113,10 +113,7 @@ bool LeanStep::runCollider(Collider& collider)
 {
 	if (!collider.isActivated()) return false;
 	auto* grid = dynamic_cast<PeriodicGridCollider*>(&collider);
-	if (grid && state.gridRun(scene, *grid)) { // on the arrays: the bodies' objects neither read nor written
-		state.followContainer(scene);
-		return true;
-	}
+	if (grid && state.gridRun(scene, *grid)) return true; // on the arrays: the bodies' objects neither read nor written
 	state.writeBodies(scene); // it boxes the bodies where they are; their contacts' objects it does not read
 	state.writeBoxes(scene);  // the grid's boxes of an earlier run, which it may keep (a body it does not update)
 	collider.action();

@@ -93,15 +93,11 @@ void PeriodicGridCollider::collide(
 	pairsErased += long(plan.erase.size());
 }
 
-void PeriodicGridCollider::endRun(const std::vector<Vector3r>* positionById, Real tallestBox)
+void PeriodicGridCollider::endRun()
 {
 	gridRuns++;
 	gridLast   = true;
 	gridBodies = scene->bodies->size();
-	if (!sortDue()) return;
-	if (positionById) sortInteractionsBy(*positionById, tallestBox);
-	else
-		sortInteractions();
 }
 
 void PeriodicGridCollider::action()
@@ -148,7 +144,8 @@ void PeriodicGridCollider::action()
 		existing[k]          = box_pairs::Existing { I.getId1(), I.getId2(), I.isReal() };
 	}
 	collide(boxes, ids, masks, existing);
-	endRun(nullptr, 0);
+	endRun();
+	if (sortDue()) sortInteractions();
 }
 
 bool PeriodicGridCollider::isActivated()

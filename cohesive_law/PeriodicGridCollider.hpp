@@ -46,8 +46,8 @@ public:
 	// ones appended (their image in cellDist). boxes[k] and masks[k] are body ids[k]'s (-1: none), in any order.
 	void collide(const std::vector<Box>& boxes, const std::vector<int>& ids, const std::vector<Mask>& masks,
 	             const std::vector<box_pairs::Existing>& existing);
-	// after collide: the sort into spatial order if it is due (positions by body id), the counters
-	void endRun(const std::vector<Vector3r>* positionById, Real tallestBox);
+	// after collide: the counters (then the sort into spatial order, if sortDue())
+	void endRun();
 	void action() override;
 	bool isActivated() override;
 	// clang-format off

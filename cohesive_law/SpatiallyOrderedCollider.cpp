@@ -46,13 +46,13 @@ void SpatiallyOrderedCollider::sortInteractions()
 	sortInteractionsBy(positions, tallest);
 }
 
-void SpatiallyOrderedCollider::sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox)
+std::vector<size_t> SpatiallyOrderedCollider::sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox)
 {
 	checkParameters();
 	InteractionContainer& container = *scene->interactions;
 	lastSortIter                    = scene->iter; // tried now, sorted or not
 	const Real strip                = stripHeight != 0 ? stripHeight : tallestBox;
-	if (strip == 0) return; // no boxes: nothing to order by
+	if (strip == 0) return {}; // no boxes: nothing to order by
 	sorts++;
 	// the first body's position, wrapped into the cell and unsheared (a sheared cell's strips are its rows)
 	const bool periodic = scene->isPeriodic;
@@ -72,12 +72,16 @@ void SpatiallyOrderedCollider::sortInteractionsBy(const std::vector<Vector3r>& p
 	}
 	std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.row != b.row ? a.row < b.row : a.x != b.x ? a.x < b.x : a.index < b.index; });
 	std::vector<shared_ptr<Interaction>> sorted(n);
-	for (size_t k = 0; k < n; k++)
+	std::vector<size_t>                  from(n);
+	for (size_t k = 0; k < n; k++) {
 		sorted[k] = std::move(container[keys[k].index]);
+		from[k]   = keys[k].index;
+	}
 	for (size_t k = 0; k < n; k++) {
 		sorted[k]->linIx = int(k); // where the container finds it to erase it
 		container[k]     = std::move(sorted[k]);
 	}
+	return from;
 }
 
 } // namespace yade

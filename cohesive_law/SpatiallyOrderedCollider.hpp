@@ -18,8 +18,9 @@ public:
 	// the tallest box)
 	void sortInteractions();
 	// the same by positions given by body id and the tallest box's height (for a caller that holds them: the lean
-	// path's arrays, whose bodies' objects are not current)
-	void sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox);
+	// path's arrays, whose bodies' objects are not current). Returns, by new index, the index each interaction had
+	// (empty: not sorted), so that a caller's arrays by interaction can follow.
+	std::vector<size_t> sortInteractionsBy(const std::vector<Vector3r>& positionById, Real tallestBox);
 	// whether the sort is due after a run of the collider at this step
 	bool sortDue() const;
 	void checkParameters() const; // std::invalid_argument (Python: ValueError) naming the attribute and its range

@@ -80,13 +80,15 @@ def test_lean_step_follows_the_top_level_lean_engines_bit_for_bit(scene, case):
     # every interaction's periodic image in the scene's prologue and must reach the collider inside the LeanStep;
     # incline with a fixed base, gravity, a ForceEngine, permanent forces and the layer stress every 3 steps), run by a LeanStep and by the same
     # engines at the top level (measured before the LeanStep was a Collider for Cell.flipCell: 5e-13 after the flip);
-    # the collider sorts the interactions every 97 steps, which moves every entry of the LeanStep's arrays
+    # the collider sorts the interactions every 97 steps, which moves every entry of the LeanStep's arrays; it finds the
+    # pairs on a grid, on YADE's objects at the top level and on the arrays in the LeanStep (PeriodicGridCollider)
     a = scene('lean_vs_stock.py', {'case': case, 'pullOff': 5 if case == 'shear_flip' else 10, 'sort_period': 97,
                                    'steps': 2400 if case == 'shear_flip' else 1000, 'forces': case == 'incline', 'compare': 'flat'})
     print(a)
     assert a['dpos'] == 0 and a['dvel'] == 0 and a['dspin'] == 0 and a['dstress'] == 0 and a['dori'] == 0
     assert a['contacts'][0] == a['contacts'][1] > 100
     assert a['sorts'][0] == a['sorts'][1] >= 3
+    assert a['grid_runs'][0] == a['grid_runs'][1] >= 5
     assert a['slots_moved'] > 100  # the LeanStep's arrays out of id order: the same sums all the same
     if case == 'incline':  # the layer stress integrals, from the arrays inside the LeanStep
         assert a['dlayers'] == 0 and a['layers_max'] > 0

@@ -94,7 +94,8 @@ def build(lean, own_arrays=True):
     return layer_sums, objects, ([(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies], stress,
             len(objects), O.cell.hSize[1, 1], O.cell.hSize[0, 1] / O.cell.hSize[0, 0],
             next((e.sorts for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0),
-            next((e.slotsMoved for e in scene_engines() if isinstance(e, DiskContactLoop)), 0))  # disks its arrays hold out of id order
+            next((e.slotsMoved for e in scene_engines() if isinstance(e, DiskContactLoop)), 0),  # disks its arrays hold out of id order
+            next((getattr(e, 'gridRuns', 0) for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider)), 0))
 
 
 # compare=flat: the reference is the same lean engines at the top level instead of YADE's stock engines
@@ -123,5 +124,5 @@ print('RESULT ' + json.dumps({'dpos': dpos, 'dvel': dvel, 'dspin': dspin, 'vmax'
                               'contacts': [stock[2], lean[2]],
                               'dlayers': max(abs(a - b) for a, b in zip(stock_layers, lean_layers)),
                               'layers_max': max(abs(a) for a in stock_layers), 'height': [stock[3], lean[3]], 'tilt': [stock[4], lean[4]],
-                              'sorts': [stock[5], lean[5]], 'slots_moved': lean[6], 'contacts_in_both': len(both), 'made_real_differs': made_real_differs,
+                              'sorts': [stock[5], lean[5]], 'slots_moved': lean[6], 'grid_runs': [stock[7], lean[7]], 'contacts_in_both': len(both), 'made_real_differs': made_real_differs,
                               'dconstants': dconstants, 'doverlap': doverlap, 'dnormal': dnormal}))
