@@ -161,43 +161,61 @@ Plan plan_pairs(const std::vector<Box<T>>& boxes, const std::vector<int>& ids, c
 		if (valid(existing[k])) row[rowFill[std::min(existing[k].id1, existing[k].id2)]++] = k;
 	std::vector<char> matched(existing.size(), 0);
 
-	Plan plan;
-	// the neighbouring bins along an axis: the bin and the two next to it, or every bin where there are fewer than 3
-	const auto neighbours = [&](int k, int a, int out[3]) {
-		if (bins[a] < 3) {
-			for (int b = 0; b < bins[a]; b++)
-				out[b] = b;
-			return bins[a];
-		}
-		out[0] = (k + bins[a] - 1) % bins[a];
-		out[1] = k;
-		out[2] = (k + 1) % bins[a];
-		return 3;
+	Plan       plan;
+	const auto test = [&](size_t s, size_t t) { // the bodies at bin-order places s and t, once per pair
+		const Placed& p = byBin[s];
+		const Placed& q = byBin[t];
+		if (apart(p, q) || !may(size_t(p.index), size_t(q.index))) return;
+		const bool first = p.id < q.id; // the smaller id's box is body 1's, as YADE's collider orders a pair
+		NewPair    pair { first ? p.id : q.id, first ? q.id : p.id, { 0, 0, 0 } };
+		if (!overlap_periodic(boxByBin[first ? s : t], boxByBin[first ? t : s], invSize, tol, pair.periods)) return;
+		plan.overlapping++;
+		for (size_t r = rowStart[pair.id1]; r < rowStart[pair.id1 + 1]; r++)
+			if (std::max(existing[row[r]].id1, existing[row[r]].id2) == pair.id2) {
+				matched[row[r]] = 1;
+				return;
+			}
+		plan.add.push_back(pair);
 	};
-	for (size_t b0 = 0; b0 < nBins; b0++) {
-		int       nx[3], ny[3];
-		const int cx = neighbours(int(b0 % bins[0]), 0, nx), cy = neighbours(int(b0 / bins[0]), 1, ny);
-		for (size_t s = start[b0]; s < start[b0 + 1]; s++) {
-			const Placed& p = byBin[s];
-			for (int y = 0; y < cy; y++)
-				for (int x = 0; x < cx; x++) {
-					const size_t b = size_t(ny[y]) * bins[0] + size_t(nx[x]);
-					for (size_t t = start[b]; t < start[b + 1]; t++) {
-						const Placed& q = byBin[t];
-						// each pair once, from its smaller id, whose box is body 1's (as YADE's collider orders them)
-						if (q.id <= p.id || apart(p, q) || !may(size_t(p.index), size_t(q.index))) continue;
-						NewPair pair { p.id, q.id, { 0, 0, 0 } };
-						if (!overlap_periodic(boxByBin[s], boxByBin[t], invSize, tol, pair.periods)) continue;
-						plan.overlapping++;
-						bool known = false;
-						for (size_t r = rowStart[p.id]; r < rowStart[p.id + 1] && !known; r++)
-							if (std::max(existing[row[r]].id1, existing[row[r]].id2) == q.id) {
-								matched[row[r]] = 1;
-								known           = true;
-							}
-						if (!known) plan.add.push_back(pair);
+	if (bins[0] >= 3 && bins[1] >= 3) {
+		// half the neighbourhood, so that each pair is met once: the bin itself (the later places), the next along x,
+		// and the three of the next row
+		const int dx[4] = { 1, -1, 0, 1 }, dy[4] = { 0, 1, 1, 1 };
+		for (size_t b0 = 0; b0 < nBins; b0++) {
+			const int x0 = int(b0 % bins[0]), y0 = int(b0 / bins[0]);
+			size_t    next[4];
+			for (int k = 0; k < 4; k++)
+				next[k] = size_t((y0 + dy[k]) % bins[1]) * bins[0] + size_t((x0 + dx[k] + bins[0]) % bins[0]);
+			for (size_t s = start[b0]; s < start[b0 + 1]; s++) {
+				for (size_t t = s + 1; t < start[b0 + 1]; t++)
+					test(s, t);
+				for (const size_t b : next)
+					for (size_t t = start[b]; t < start[b + 1]; t++)
+						test(s, t);
+			}
+		}
+	} else { // a cell fewer than 3 bins across: every bin along that axis is a neighbour, the pairs met once by place
+		const auto along = [&](int k, int a, int out[3]) {
+			if (bins[a] < 3) {
+				for (int b = 0; b < bins[a]; b++)
+					out[b] = b;
+				return bins[a];
+			}
+			out[0] = (k + bins[a] - 1) % bins[a];
+			out[1] = k;
+			out[2] = (k + 1) % bins[a];
+			return 3;
+		};
+		for (size_t b0 = 0; b0 < nBins; b0++) {
+			int       nx[3], ny[3];
+			const int cx = along(int(b0 % bins[0]), 0, nx), cy = along(int(b0 / bins[0]), 1, ny);
+			for (size_t s = start[b0]; s < start[b0 + 1]; s++)
+				for (int y = 0; y < cy; y++)
+					for (int x = 0; x < cx; x++) {
+						const size_t b = size_t(ny[y]) * bins[0] + size_t(nx[x]);
+						for (size_t t = start[b]; t < start[b + 1]; t++)
+							if (t > s) test(s, t);
 					}
-				}
 		}
 	}
 	for (size_t k = existing.size(); k-- > 0;)
