@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-breakdown bench-incline bench-instructions bench-order bench-reorder bench-size-ratio bench-outcomes stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-breakdown bench-incline bench-instructions bench-order bench-reorder bench-size-ratio bench-outcomes bench-collider stability accuracy-cost time-to-answer profile clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -34,6 +34,7 @@ help:
 	@echo "make bench-reorder what the disks' arrays in the contacts' order are worth (DiskContactLoop.reorderPeriod 1000 against 0), in one process, n = 1000 and 16 000"
 	@echo "make bench-size-ratio cost per disk-step at n = 16 000 over n = 1000, both in one process: ours and both LAMMPS styles (SIZE_RATIO)"
 	@echo "make bench-outcomes each contact's outcome stored only where a write-back may follow, against every step, in one process"
+	@echo "make bench-collider the collider's pairs on a grid against YADE's sweep and prune, in one process"
 	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
 	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
@@ -163,6 +164,12 @@ bench-reorder: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.
 bench-outcomes: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
 	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_outcomes.py 1000 40 8000 3000 2>/dev/null | grep RESULT
 	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_outcomes.py 16000 40 500 3000 2>/dev/null | grep RESULT
+
+# the collider's pairs on a grid (PeriodicGridCollider) against YADE's sweep and prune, alternating in one process
+# (bench/ab_collider.py)
+bench-collider: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
+	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_collider.py 1000 40 8000 3000 2>/dev/null | grep -E 'collider=|RESULT'
+	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_collider.py 16000 40 500 3000 2>/dev/null | grep -E 'collider=|RESULT'
 
 # issue 18's size goal: the cost per disk-step at n = 16 000 over that at 1000, both sizes in one process (two YADE scenes,
 # two LAMMPS instances of each style), so that the host's other tenants weigh on both alike (bench/size_ratio*.py)

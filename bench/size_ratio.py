@@ -4,8 +4,10 @@
 # of each pair alternating, each timed with the process's CPU time. Two processes in turn see the host's other tenants
 # differently (the large cell lives in the shared L3, the small one in a core's L2: from one run to the next the ratio
 # went 1.24-1.6); here both sizes share the same minutes. bench/size_ratio_lammps.py does the same for LAMMPS.
-# Usage: bin/yade -j 1 -n -x bench/size_ratio.py [N_SMALL=1000] [N_LARGE=16000] [SEGMENTS=8] [STEPS=1000] [WARM=3000]
-# Prints a line per run and one RESULT line: large / small per pair (median, range), 1.0 = a cost linear in n.
+# COLLIDERS: 'grid' (PeriodicGridCollider, the scenes'), 'sweep' (YADE's sweep and prune), or 'grid,sweep': both, four
+# scenes, the colliders' pairs interleaved segment by segment.
+# Usage: bin/yade -j 1 -n -x bench/size_ratio.py [N_SMALL=1000] [N_LARGE=16000] [SEGMENTS=8] [STEPS=1000] [WARM=3000] [COLLIDERS=grid]
+# Prints a line per run and one RESULT line per collider: large / small per pair (median, range), 1.0 = a cost linear in n.
 import sys
 
 from yade import O
@@ -14,21 +16,27 @@ from bench.dense_lattice import load_cell, order_disks
 from bench.size_ratio_common import alternate, parse, result_line
 from bench.yade_cell import shear_cell
 
-n_small, n_large, segments, steps, warm = parse(sys.argv[1:], 'size_ratio')
+colliders = sys.argv[6].split(',') if len(sys.argv) > 6 else ['grid']
+if not colliders or any(c not in ('grid', 'sweep') for c in colliders) or len(set(colliders)) != len(colliders):
+    raise SystemExit(f"size_ratio: COLLIDERS = {sys.argv[6]!r}: allowed 'grid', 'sweep' or 'grid,sweep'")
+n_small, n_large, segments, steps, warm = parse(sys.argv[1:6], 'size_ratio')
 scenes = {}
-for n in (n_small, n_large):
-    scenes[n] = 0 if not scenes else O.addScene()
-    O.switchToScene(scenes[n])
-    cell = load_cell(n)
-    order_disks(cell, 'saved')
-    shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'])
-    O.run(warm, True)
+for collider in colliders:
+    for n in (n_small, n_large):
+        scenes[collider, n] = 0 if not scenes else O.addScene()
+        O.switchToScene(scenes[collider, n])
+        cell = load_cell(n)
+        order_disks(cell, 'saved')
+        shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], grid=collider == 'grid')
+        O.run(warm, True)
 
-
-def run(n, count):
-    O.switchToScene(scenes[n])
-    O.run(count, True)
-
-
-ns = alternate(run, n_small, n_large, segments, steps)
-print(result_line('yade-lean', ns, n_small, n_large, segments), flush=True)
+ns = {collider: {n_small: [], n_large: []} for collider in colliders}
+for s in range(segments):  # one pair per collider and segment, the first size alternating with the segment
+    for collider in colliders:
+        def run(n, count):
+            O.switchToScene(scenes[collider, n])
+            O.run(count, True)
+        for n, values in alternate(run, n_small, n_large, 1, steps, first=s).items():
+            ns[collider][n] += values
+for collider in colliders:
+    print(result_line(f'yade-lean-{collider}', ns[collider], n_small, n_large, segments), flush=True)

@@ -18,12 +18,13 @@ def parse(args, tool):
     return n_small, n_large, segments, steps, warm
 
 
-def alternate(run, n_small, n_large, segments, steps):
-    """SEGMENTS pairs of runs, one per size, of N_LARGE * STEPS disk-steps each, the first of each pair alternating;
-    run(n, steps) runs that size's cell. Returns ns per disk-step (process CPU time) per size, and prints each run."""
+def alternate(run, n_small, n_large, segments, steps, first=0):
+    """SEGMENTS pairs of runs, one per size, of N_LARGE * STEPS disk-steps each, the first of each pair alternating
+    (the small size first in pair k when k + first is even); run(n, steps) runs that size's cell. Returns ns per
+    disk-step (process CPU time) per size, and prints each run."""
     ns = {n_small: [], n_large: []}
     for s in range(segments):
-        for n in ((n_small, n_large) if s % 2 == 0 else (n_large, n_small)):
+        for n in ((n_small, n_large) if (s + first) % 2 == 0 else (n_large, n_small)):
             count = steps * n_large // n  # the same disk-steps for both
             t0 = time.process_time()
             run(n, count)

@@ -15,7 +15,7 @@ sys.path.insert(0, str(REPO))
 from bench.throughput_vs_n import prepare  # noqa: E402
 from common.run_io import atomic_write_csv  # noqa: E402
 
-ENGINES = ['SpatiallyOrderedCollider', 'DiskContactLoop', 'PlaneShearController', 'DiskNewtonIntegrator']
+ENGINES = ['PeriodicGridCollider', 'DiskContactLoop', 'PlaneShearController', 'DiskNewtonIntegrator']
 
 
 def run(n, steps, warm):

@@ -17,7 +17,7 @@ PARTS = {  # what is reported: a label and a pattern of callgrind_annotate's fun
     'step': r'yade::LeanStep::action\(\)',
     'contacts': r'yade::LeanState::contactStep\(',
     'integrator': r'yade::LeanState::integrate\(',
-    'collider': r'yade::InsertionSortCollider::action\(\)',
+    'collider': r'yade::(InsertionSortCollider::action\(\)|LeanState::gridRun\()',  # sweep and prune, or the grid on the arrays
     'controller': r'yade::PlaneShearController::action\(\)',
     'force reset': r'yade::ForceContainer::reset\(',
     'layer stress': r'yade::LayerStressIntegrator::sampleArrays\(',
