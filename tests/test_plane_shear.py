@@ -63,11 +63,14 @@ def test_sheared_cell_holds_pressure_and_stress_is_symmetric(runs):
 def test_mean_velocity_profile_is_linear_at_imposed_rate(runs):
     summary, _ = runs(0.1, 0, 15, 3)
     prof = summary['velocity_profile']
-    # the slope of each recorded profile, block-averaged: v_x = gamma_dot y within 3 errors (at n = 200 the
-    # profile wanders by a few per cent over a strain unit; measured at n = 1000: 0.95-1.07 over 6 strain units)
+    # the slope of each recorded profile, block-averaged: v_x = gamma_dot y. At n = 200 the profile wanders by a few
+    # per cent over longer than this window resolves: 12 realizations (seeds 1-6, each with the grid collider and the
+    # sweep and prune, whose contacts sum in another order) gave 0.954-1.026, a scatter of 0.02-0.03 from seed to seed
+    # while the block error was 0.010-0.017 (measured at n = 1000: 0.95-1.07 over 6 strain units). So the bound is
+    # that scatter's 2-3 sd; a wrong mean flow (Lees-Edwards image velocity, the kick of the cell) is off by O(1)
     slope, err = profile_slope(summary)
     print(f'velocity profile slope {slope:.4f} +- {err:.4f}')
-    assert abs(slope - 1.0) < max(0.02, 3 * err)
+    assert abs(slope - 1.0) < max(0.06, 3 * err)
     assert prof['max_residual'] < 0.05
 
 
