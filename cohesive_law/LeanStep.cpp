@@ -28,6 +28,54 @@ const DiskContactLoop* LeanStep::findContactLoop(const Scene& scene)
 	return nullptr;
 }
 
+bool LeanStep::sameEngines(const Scene& scene, const std::vector<shared_ptr<Engine>>* own, std::vector<boost::weak_ptr<Engine>>& seen)
+{
+	size_t     k    = 0;
+	bool       same = true;
+	const auto visit = [&](const shared_ptr<Engine>& e) {
+		// the same object: the same control block, not expired (no reference taken)
+		if (same && k < seen.size() && !seen[k].expired() && !seen[k].owner_before(e) && !e.owner_before(seen[k])) {
+			k++;
+			return;
+		}
+		if (same) seen.resize(k);
+		same = false;
+		seen.push_back(e);
+		k++;
+	};
+	for (const auto& e : scene.engines) {
+		visit(e);
+		if (const auto* step = dynamic_cast<const LeanStep*>(e.get()))
+			for (const auto& inner : step->engines)
+				visit(inner);
+	}
+	if (own)
+		for (const auto& e : *own)
+			visit(e);
+	if (same && k != seen.size()) {
+		seen.resize(k);
+		same = false;
+	}
+	return same;
+}
+
+void LeanStep::classify()
+{
+	kinds.clear();
+	for (const auto& e : engines) {
+		Engine* p = e.get();
+		kinds.push_back(dynamic_cast<DiskContactLoop*>(p) ? Kind::contactLoop
+		                : dynamic_cast<DiskNewtonIntegrator*>(p) ? Kind::newton
+		                : dynamic_cast<InsertionSortCollider*>(p) ? Kind::collider
+		                : dynamic_cast<ForceResetter*>(p) ? Kind::forceReset
+		                : dynamic_cast<PlaneShearController*>(p) ? Kind::controller
+		                : dynamic_cast<LayerStressIntegrator*>(p) ? Kind::layers
+		                : (dynamic_cast<PyRunner*>(p) && typeid(*p) == typeid(PyRunner)) ? Kind::pyRunner
+		                                                                             : Kind::foreign);
+	}
+	sceneLoop = findContactLoop(*scene);
+}
+
 void LeanStep::readAll()
 {
 	bool disks = false; // the contact loop's check of the bodies, when there is one
@@ -81,19 +129,22 @@ bool LeanStep::outcomesMayBeRead(size_t loop) const
 	if (lastStepOfRun()) return true;
 	for (size_t k = loop + 1; k < engines.size(); k++) {
 		const Engine* e = engines[k].get();
-		if (e->dead || dynamic_cast<const DiskNewtonIntegrator*>(e) || dynamic_cast<const InsertionSortCollider*>(e)
-		    || dynamic_cast<const ForceResetter*>(e))
-			continue; // known: they read no contact's outcome (the collider writes only the bodies)
-		if (dynamic_cast<const PlaneShearController*>(e) && static_cast<const DiskContactLoop*>(engines[loop].get())->sumStress) continue;
-		if (const auto* layers = dynamic_cast<const LayerStressIntegrator*>(e)) {
-			if (layers->samplesNow()) return true;
-			continue;
+		if (e->dead) continue;
+		switch (kinds[k]) {
+			case Kind::newton:
+			case Kind::collider:
+			case Kind::forceReset: continue; // known: they read no contact's outcome (the collider writes only the bodies)
+			case Kind::controller:
+				if (static_cast<const DiskContactLoop*>(engines[loop].get())->sumStress) continue;
+				return true;
+			case Kind::layers:
+				if (static_cast<const LayerStressIntegrator*>(e)->samplesNow()) return true;
+				continue;
+			case Kind::pyRunner:
+				if (mayActivate(*static_cast<const PyRunner*>(e), *scene)) return true;
+				continue;
+			default: return true;
 		}
-		if (const auto* runner = dynamic_cast<const PyRunner*>(e); runner && typeid(*runner) == typeid(PyRunner)) {
-			if (mayActivate(*runner, *scene)) return true;
-			continue;
-		}
-		return true;
 	}
 	return false;
 }
@@ -134,6 +185,7 @@ void LeanStep::invalidatePersistentData()
 
 void LeanStep::action()
 {
+	if (!sameEngines(*scene, &engines, seenEngines)) classify();
 	if (!current) readAll();
 	const bool            timing = TimingInfo::enabled;
 	TimingInfo::delta     last   = TimingInfo::getNow();
@@ -143,17 +195,19 @@ void LeanStep::action()
 			const shared_ptr<Engine>& e = engines[k];
 			e->scene = scene;
 			if (e->dead) continue;
-			bool ran = true;
-			if (auto* loop = dynamic_cast<DiskContactLoop*>(e.get())) {
+			bool       ran  = true;
+			const Kind kind = kinds[k];
+			if (kind == Kind::contactLoop) {
+				auto* loop = static_cast<DiskContactLoop*>(e.get());
 				for (size_t later = k + 1; later < engines.size(); later++)
 					engines[later]->scene = scene; // for the forecast's reads
 				loop->step(state, sums, !forecastWriteBacks || outcomesMayBeRead(k));
 				outcomeStores = long(state.outcomeStores);
-			} else if (auto* newton = dynamic_cast<DiskNewtonIntegrator*>(e.get())) {
-				state.integrate(scene, *newton);
-			} else if (auto* collider = dynamic_cast<InsertionSortCollider*>(e.get())) {
-				ran = runCollider(*collider);
-			} else if (dynamic_cast<ForceResetter*>(e.get())) { // the force container only
+			} else if (kind == Kind::newton) {
+				state.integrate(scene, *static_cast<DiskNewtonIntegrator*>(e.get()));
+			} else if (kind == Kind::collider) {
+				ran = runCollider(*static_cast<InsertionSortCollider*>(e.get()));
+			} else if (kind == Kind::forceReset) { // the force container only
 				// Only a write-back lets anyone read the container, and the lean engines do not while it is due to
 				// hold zeros: the reset (a memset of 48 bytes a body) is left to the next write-back, unless the
 				// container holds what a reset keeps or must take now (permanent forces, forces added unsynced)
@@ -164,10 +218,11 @@ void LeanStep::action()
 					forcesResetDue = false;
 				}
 				state.forcesZeroIter = forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
-			} else if (dynamic_cast<PlaneShearController*>(e.get()) && findContactLoop(*scene) && findContactLoop(*scene)->sumStress) {
+			} else if (kind == Kind::controller && sceneLoop && sceneLoop->sumStress) {
 				ran = e->isActivated();
 				if (ran) e->action(); // the cell and the contact loop's stress sums only
-			} else if (auto* layers = dynamic_cast<LayerStressIntegrator*>(e.get())) {
+			} else if (kind == Kind::layers) {
+				auto* layers = static_cast<LayerStressIntegrator*>(e.get());
 				// from the arrays after this step's contact step (else from the objects); nothing at the other steps
 				if (!layers->samplesNow()) ran = false;
 				else if (state.outcomesIter == scene->iter) layers->sampleArrays(state);

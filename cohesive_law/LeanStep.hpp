@@ -10,6 +10,8 @@
 
 #include <pkg/common/Collider.hpp>
 
+#include <boost/weak_ptr.hpp>
+
 #include <vector>
 
 namespace yade {
@@ -19,6 +21,13 @@ class DiskContactLoop;
 // It is a Collider only so that Cell::flipCell, which looks among O.engines for colliders to invalidate after a flip,
 // reaches the collider inside it (and this engine, whose contacts' periodic images the flip changed).
 class LeanStep : public Collider {
+	// what each of engines is to the step, found once for a list of engines (dynamic_cast and typeid compare type
+	// names across the plugins' libraries: ~30 casts a step were 1.5 % of a step at n = 1000, perf)
+	enum class Kind { contactLoop, newton, collider, forceReset, controller, layers, pyRunner, foreign };
+	std::vector<Kind>                kinds;       // by index of engines
+	const DiskContactLoop*           sceneLoop = nullptr; // findContactLoop(*scene) for these engines
+	std::vector<boost::weak_ptr<Engine>> seenEngines; // the engines kinds are of
+	void                             classify();
 	LeanState state;
 	bool      current = false; // whether the arrays hold the state (else YADE's objects do, and are read first)
 	bool      forcesResetDue = false; // ForceResetter's reset of scene->forces, left to the next write-back
@@ -38,6 +47,12 @@ public:
 	void invalidatePersistentData() override;
 	// the contact loop among the scene's engines, at the top level or inside a LeanStep (null: none)
 	static const DiskContactLoop* findContactLoop(const Scene& scene);
+	// Whether the scene's engines, those inside its LeanSteps and `own` are still the ones `seen` holds, in order (an
+	// engine added, removed or replaced: false, and `seen` is refreshed). A caller that keeps what it found among them
+	// finds it again only then.
+	// (Weak: holding them would hold the LeanStep that holds the caller. An engine freed, whose address a new one may
+	// take, has expired.)
+	static bool sameEngines(const Scene& scene, const std::vector<shared_ptr<Engine>>* own, std::vector<boost::weak_ptr<Engine>>& seen);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS(LeanStep, Collider,
 		"Runs ``engines`` in turn, as the scene would, keeping the disks' and contacts' hot state in compact arrays of its own "

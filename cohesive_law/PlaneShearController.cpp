@@ -33,7 +33,7 @@ void PlaneShearController::measureStress()
 	const Matrix3r& hs   = cell.hSize;
 	const Real      area = hs(0, 0) * hs(1, 1) - hs(0, 1) * hs(1, 0); // the cell's area in the xy plane
 	Matrix3r        c    = Matrix3r::Zero();
-	const DiskContactLoop* loop = LeanStep::findContactLoop(*scene); // it sums the contact stress of this step already
+	if (!LeanStep::sameEngines(*scene, nullptr, seenEngines)) loop = LeanStep::findContactLoop(*scene); // it sums the contact stress of this step already
 	if (loop && loop->stressIter == scene->iter) { // summed by the contact loop this step
 		contactStress = loop->contactStressSum / area;
 		kineticStress = loop->kineticStressSum / area;

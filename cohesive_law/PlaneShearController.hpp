@@ -8,6 +8,8 @@
 
 namespace yade {
 
+class DiskContactLoop;
+
 class PlaneShearController : public GlobalEngine {
 public:
 	void action() override;
@@ -43,7 +45,9 @@ public:
 	);
 	// clang-format on
 private:
-	void measureStress();
+	void                             measureStress();
+	const DiskContactLoop*           loop = nullptr; // LeanStep::findContactLoop, for the engines in seenEngines
+	std::vector<boost::weak_ptr<Engine>> seenEngines;
 };
 REGISTER_SERIALIZABLE(PlaneShearController);
 

@@ -52,6 +52,14 @@ def test_changes_between_two_runs_and_single_steps_reach_the_next_step(scene):
     assert_bit_for_bit(r)
 
 
+def test_engines_inserted_and_removed_between_runs_are_run_as_the_flat_engines_run_them(scene):
+    # LeanStep finds what each of its engines is once per list of engines; the list changed in place must be found anew
+    r = scene('lean_step_sync.py', {'case': 'engines_changed'})
+    print(r)
+    assert r['seen'] == 1200 // 3 // 5 and r['seen_same']
+    assert_bit_for_bit(r)
+
+
 def test_save_and_load_between_runs_continue_the_same_trajectory(scene):
     r = scene('lean_step_sync.py', {'case': 'save_load'})
     print(r)

@@ -8,6 +8,8 @@
 #   add_body:     a disk added between two runs;
 #   realperiod:   a PyRunner on the wall clock (realPeriod), whose activation no step can foresee, reads the contacts'
 #                 outcomes (overlap, normal force, contact point) at every step;
+#   engines_changed: between runs the LeanStep's own list of engines changes (in the flat build, O.engines): a
+#                 PyRunner that meddles every 5 steps is inserted, then it is taken out and the controller moved last;
 #   exception:    the integrator raises (damping set between runs) after the contact step of a step that did not store
 #                 the outcomes, so that the write-back after the error recomputes them.
 # Prints RESULT with the largest differences (bit for bit: 0) and what the PyRunner saw.
@@ -84,6 +86,20 @@ def build(own_arrays):
         meddle()
         meddle()  # the fifth: the cohesion doubles
         O.run(steps - steps // 2 - 3, True)
+    elif case == 'engines_changed':
+        O.run(steps // 3, True)
+        engines = scene_engines()
+
+        def install(new):
+            if own_arrays:
+                O.engines[0].engines = new  # the same LeanStep, another list
+            else:
+                O.engines = new
+        install(engines[:-1] + [PyRunner(iterPeriod=5, command='meddle()')] + engines[-1:])
+        O.run(steps // 3, True)
+        ctrl = [e for e in engines if isinstance(e, PlaneShearController)]
+        install([e for e in engines if not isinstance(e, PlaneShearController)] + ctrl)  # the controller last
+        O.run(steps - 2 * (steps // 3), True)
     elif case == 'save_load':
         O.run(steps // 2, True)
         O.saveTmp('middle')
