@@ -76,6 +76,8 @@ void LeanStep::classify()
 	sceneLoop = findContactLoop(*scene);
 }
 
+bool LeanStep::controllerKnown() const { return sceneLoop && sceneLoop->sumStress; }
+
 void LeanStep::readAll()
 {
 	bool disks = false; // the contact loop's check of the bodies, when there is one
@@ -135,7 +137,7 @@ bool LeanStep::outcomesMayBeRead(size_t loop) const
 			case Kind::collider:
 			case Kind::forceReset: continue; // known: they read no contact's outcome (the collider writes only the bodies)
 			case Kind::controller:
-				if (static_cast<const DiskContactLoop*>(engines[loop].get())->sumStress) continue;
+				if (controllerKnown()) continue; // as action() runs it
 				return true;
 			case Kind::layers:
 				if (static_cast<const LayerStressIntegrator*>(e)->samplesNow()) return true;
@@ -218,7 +220,7 @@ void LeanStep::action()
 					forcesResetDue = false;
 				}
 				state.forcesZeroIter = forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
-			} else if (kind == Kind::controller && sceneLoop && sceneLoop->sumStress) {
+			} else if (kind == Kind::controller && controllerKnown()) {
 				ran = e->isActivated();
 				if (ran) e->action(); // the cell and the contact loop's stress sums only
 			} else if (kind == Kind::layers) {

@@ -28,6 +28,8 @@ class LeanStep : public Collider {
 	const DiskContactLoop*           sceneLoop = nullptr; // findContactLoop(*scene) for these engines
 	std::vector<boost::weak_ptr<Engine>> seenEngines; // the engines kinds are of
 	void                             classify();
+	// the controller needs no write-back: the contact loop sums the stress it reads
+	bool controllerKnown() const;
 	LeanState state;
 	bool      current = false; // whether the arrays hold the state (else YADE's objects do, and are read first)
 	bool      forcesResetDue = false; // ForceResetter's reset of scene->forces, left to the next write-back
