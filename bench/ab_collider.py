@@ -3,8 +3,9 @@
 # SEGMENTS pairs of STEPS-step runs, the first of each pair alternating, timed with the process's CPU time and YADE's
 # timing of the engines (the collider under either name).
 # Usage: bin/yade -j 1 -n -x bench/ab_collider.py N SEGMENTS STEPS WARM [A B]
-# A, B: 'sweep' (SpatiallyOrderedCollider), 'grid' (PeriodicGridCollider), or 'grid:ATTR=VALUE,...' (its attributes
-# set), by default sweep and grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one
+# A, B: 'sweep' (SpatiallyOrderedCollider) or 'grid' (PeriodicGridCollider), either with ':ATTR=VALUE,...' (its
+# attributes set before the first step; e.g. 'grid:verletDist=-0.05', the sweep in units of the smallest radius), by
+# default sweep and grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one
 # RESULT line: A / B per pair (> 1: B is faster).
 import statistics
 import sys
@@ -26,10 +27,10 @@ names = sys.argv[5:7] if len(sys.argv) == 7 else ['sweep', 'grid']
 
 
 def way_of(name):
-    """'sweep', 'grid' or 'grid:ATTR=VALUE,...' -> (grid?, {attribute: value})"""
+    """'sweep' or 'grid', with ':ATTR=VALUE,...' or not -> (grid?, {attribute: value})"""
     kind, _, settings = name.partition(':')
-    if kind not in ('sweep', 'grid') or (settings and kind != 'grid') or names[0] == names[1]:
-        raise SystemExit(f"ab_collider: way = {name!r}: allowed 'sweep', 'grid', 'grid:ATTR=VALUE,...', two different ones")
+    if kind not in ('sweep', 'grid') or names[0] == names[1]:
+        raise SystemExit(f"ab_collider: way = {name!r}: allowed 'sweep' or 'grid', with ':ATTR=VALUE,...' or not, two different ones")
     return kind == 'grid', {k: float(v) for k, v in (kv.split('=') for kv in settings.split(',') if kv)}
 
 
