@@ -3,9 +3,7 @@
 # SEGMENTS pairs of STEPS-step runs, the first of each pair alternating, timed with the process's CPU time and YADE's
 # timing of the engines (the collider under either name).
 # Usage: bin/yade -j 1 -n -x bench/ab_collider.py N SEGMENTS STEPS WARM [A B]
-# A, B: 'sweep' (SpatiallyOrderedCollider) or 'grid' (PeriodicGridCollider), either with ':ATTR=VALUE,...' (its
-# attributes set before the first step; e.g. 'grid:verletDist=-0.05', the sweep in units of the smallest radius), by
-# default sweep and grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one
+# A, B: two ways (bench/engine_ways.py: 'sweep' or 'grid', with attributes set or not), by default sweep and grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one
 # RESULT line: A / B per pair (> 1: B is faster).
 import statistics
 import sys
@@ -13,8 +11,7 @@ import time
 
 from yade import O
 
-from bench.dense_lattice import load_cell, order_disks
-from bench.yade_cell import shear_cell
+from bench.engine_ways import parse_way, shear_scene
 from contact_engines import scene_engines
 
 if len(sys.argv) not in (5, 7):
@@ -26,25 +23,14 @@ for name, value, least in (('N', n, 2), ('SEGMENTS', segments, 1), ('STEPS', ste
 names = sys.argv[5:7] if len(sys.argv) == 7 else ['sweep', 'grid']
 
 
-def way_of(name):
-    """'sweep' or 'grid', with ':ATTR=VALUE,...' or not -> (grid?, {attribute: value})"""
-    kind, _, settings = name.partition(':')
-    if kind not in ('sweep', 'grid') or names[0] == names[1]:
-        raise SystemExit(f"ab_collider: way = {name!r}: allowed 'sweep' or 'grid', with ':ATTR=VALUE,...' or not, two different ones")
-    return kind == 'grid', {k: float(v) for k, v in (kv.split('=') for kv in settings.split(',') if kv)}
-
-
-ways = {name: way_of(name) for name in names}
+if names[0] == names[1]:
+    raise SystemExit(f'ab_collider: A = B = {names[0]!r}: allowed two different ways')
+ways = {name: parse_way(name, 'ab_collider') for name in names}
 scenes = {}
-for way, (grid, attributes) in ways.items():
+for way in ways:
     scenes[way] = 0 if not scenes else O.addScene()
     O.switchToScene(scenes[way])
-    cell = load_cell(n)
-    order_disks(cell, 'saved')
-    shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], grid=grid)
-    collider = next(e for e in scene_engines() if e.label == 'collider')
-    for k, v in attributes.items():
-        setattr(collider, k, v)
+    shear_scene(n, ways[way], 'ab_collider')
     O.timingEnabled = True
     O.run(warm, True)
 

@@ -315,7 +315,7 @@ void LeanState::endContact(Scene* scene, size_t i)
 	pairs[i].dirty    = false;
 }
 
-void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes)
+void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes, long filterChunk)
 {
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
@@ -349,26 +349,22 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	}
 	Real         sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
 	const size_t nContacts = pairs.size();
-	for (size_t i = 0; i < nContacts; i++) {
+	// one entry's step, its branch b given (the same arithmetic wherever it was computed)
+	const auto stepEntry = [&](size_t i, const Branch& b) __attribute__((always_inline)) {
 		Pair&            p   = pairs[i];
 		const Body::id_t id1 = p.slot1, id2 = p.slot2; // slots
-		if (size_t(id1) >= nBodies || size_t(id2) >= nBodies || disks[id1].radius < 0 || disks[id2].radius < 0) {
-			endContact(scene, i);
-			continue;
-		}
 		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		const auto [bx, by, dvx, dvy] = branch(s1, s2, p, i, periodic, hSize, *scene);
+		const auto [bx, by, dvx, dvy] = b;
 		const bool wasReal = p.real;
 		const Real r1 = s1.radius, r2 = s2.radius;
 		const Real distSq = bx * bx + by * by;
-		if (!wasReal && distSq > (r1 + r2) * (r1 + r2)) continue; // still apart: a potential contact
 		const Real dist = std::sqrt(distSq);
 		const Real inv  = 1 / dist; // one division for the three below (YADE's Ig2 divides for each)
 		const Real nx = bx * inv, ny = by * inv;
 		const Real h  = r1 + r2 - dist;
 		if (!(h > 0)) { // the contact ends: no force at a distance
 			if (wasReal) endContact(scene, i);
-			continue;
+			return;
 		}
 		if (!wasReal) makeReal(scene, i);
 		Contact& c = contacts[i];
@@ -407,6 +403,57 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			syy -= fy * by;
 		}
 		if (storeOutcomes) outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
+		};
+	// the entries whose disks are gone, ended in place
+	const auto bodiesGone = [&](const Pair& p) {
+		return size_t(p.slot1) >= nBodies || size_t(p.slot2) >= nBodies || disks[p.slot1].radius < 0 || disks[p.slot2].radius < 0;
+	};
+	if (filterChunk == 0) {
+		for (size_t i = 0; i < nContacts; i++) {
+			const Pair& p = pairs[i];
+			if (bodiesGone(p)) {
+				endContact(scene, i);
+				continue;
+			}
+			const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
+			const Branch b = branch(s1, s2, p, i, periodic, hSize, *scene);
+			if (!p.real && b.x * b.x + b.y * b.y > (s1.radius + s2.radius) * (s1.radius + s2.radius)) continue; // still apart
+			stepEntry(i, b);
+		}
+	} else {
+		constexpr size_t most = 512;
+		const size_t     chunk = std::min(most, size_t(std::abs(filterChunk)));
+		const bool       ahead = filterChunk > 0;
+		size_t           active[most];
+		Branch           branches[most];
+		for (size_t begin = 0; begin < nContacts; begin += chunk) {
+			const size_t end = std::min(nContacts, begin + chunk);
+			size_t       m   = 0;
+			for (size_t i = begin; i < end; i++) {
+				const Pair& p = pairs[i];
+				if (bodiesGone(p)) {
+					active[m++] = i;
+					continue;
+				}
+				const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
+				const Branch b = branch(s1, s2, p, i, periodic, hSize, *scene);
+				const Real   R = s1.radius + s2.radius;
+				branches[m]    = b;
+				active[m]      = i;
+				m += p.real | !(b.x * b.x + b.y * b.y > R * R);
+			}
+			for (size_t j = 0; j < m && ahead; j++) {
+				const char* record = reinterpret_cast<const char*>(&contacts[active[j]]);
+				__builtin_prefetch(record, 1);
+				__builtin_prefetch(record + sizeof(Contact) - 1, 1);
+			}
+			for (size_t j = 0; j < m; j++) {
+				const size_t i = active[j];
+				if (bodiesGone(pairs[i])) endContact(scene, i);
+				else
+					stepEntry(i, branches[j]);
+			}
+		}
 	}
 	if (sumStress) {
 		sums.contact << sxx, sxy, 0, syx, syy, 0, 0, 0, 0;
