@@ -40,7 +40,6 @@ public:
 		((Matrix3r, kineticStressSum, Matrix3r::Zero(), Attr::readonly, "$\\sum_i m_i v'_i \\otimes v'_i$ over the dynamic bodies, $v'$ relative to the mean flow about the centre of mass (as :yref:`PlaneShearController`), periodic cells only; not divided by the area."))
 		((long, stressIter, -1, Attr::readonly, "The step at which the stress sums were last made (with ``sumStress``)."))
 		((long, reorderPeriod, 1000, Attr::noSave, "Every this many steps (at the steps that are multiples of it) the disks' arrays are put in the order the contacts first meet them, so that a contact's disks are near the previous contact's in memory as well as in space (as LAMMPS's ``atom_modify sort``); 0: in the order of the bodies' ids. Only the order of sums changes (round-off): the kinetic stress is summed in the arrays' order. Not saved with the scene, so that states saved before it load: after O.load it is 1000 again."))
-		((long, filterChunk, 0, Attr::noSave, "EXPERIMENT: entries filtered in chunks of this many (0: not)."))
 		((long, slotsMoved, 0, (Attr::noSave | Attr::readonly), "How many disks the arrays hold out of the ids' order, since their last reordering (diagnostics)."))
 	);
 	// the stress sums of a contact step, made by this engine or by a LeanStep on its behalf
@@ -54,7 +53,7 @@ public:
 	void step(LeanState& arrays, LeanState::StressSums& sums, bool storeOutcomes = true)
 	{
 		validate();
-		arrays.contactStep(scene, extrapolateRate, sumStress, reorderPeriod, sums, storeOutcomes, filterChunk);
+		arrays.contactStep(scene, extrapolateRate, sumStress, reorderPeriod, sums, storeOutcomes);
 		slotsMoved = long(arrays.slotsMoved);
 		if (sumStress) setStressSums(sums, scene->iter);
 	}

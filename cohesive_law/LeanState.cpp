@@ -315,7 +315,7 @@ void LeanState::endContact(Scene* scene, size_t i)
 	pairs[i].dirty    = false;
 }
 
-void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes, long filterChunk)
+void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes)
 {
 	const bool     periodic = scene->isPeriodic;
 	const Matrix3r hSize    = periodic ? scene->cell->hSize : Matrix3r::Identity();
@@ -349,110 +349,99 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	}
 	Real         sxx = 0, sxy = 0, syx = 0, syy = 0; // the contact stress sum
 	const size_t nContacts = pairs.size();
-	// one entry's step, its branch b given (the same arithmetic wherever it was computed)
-	const auto stepEntry = [&](size_t i, const Branch& b) __attribute__((always_inline)) {
-		Pair&            p   = pairs[i];
-		const Body::id_t id1 = p.slot1, id2 = p.slot2; // slots
-		const Disk &s1 = disks[id1], &s2 = disks[id2];
-		const auto [bx, by, dvx, dvy] = b;
-		const bool wasReal = p.real;
-		const Real r1 = s1.radius, r2 = s2.radius;
-		const Real distSq = bx * bx + by * by;
-		const Real dist = std::sqrt(distSq);
-		const Real inv  = 1 / dist; // one division for the three below (YADE's Ig2 divides for each)
-		const Real nx = bx * inv, ny = by * inv;
-		const Real h  = r1 + r2 - dist;
-		if (!(h > 0)) { // the contact ends: no force at a distance
-			if (wasReal) endContact(scene, i);
-			return;
-		}
-		if (!wasReal) makeReal(scene, i);
-		Contact& c = contacts[i];
-		// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
-		// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
-		const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
-		double     T[2] = { c.tx - c.ty * turn, c.ty + c.tx * turn };
-		c.nx            = nx;
-		c.ny            = ny;
-		// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
-		const Real   alpha = (r1 + r2) * inv; // (r1 + r2) / (r1 + r2 - h)
-		const Real   spin  = r1 * s1.spin + r2 * s2.spin;
-		const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
-		const Real   rvn = rvx * nx + rvy * ny;
-		const double inc[2] = { (rvx - rvn * nx) * dt, (rvy - rvn * ny) * dt };
-		// the law (cohesive_tensile::contact_step, as CohesiveTensilePhys::step<2>)
-		double     prev = c.prevHdot;
-		const Real N    = cohesive_tensile::contact_step<2>(c.kn, c.ks, c.zeta, c.pullOff, c.mu, h, -(dvx * nx + dvy * ny), prev,
-                                                         extrapolateRate, T, inc);
-		c.prevHdot      = prev;
-		c.tx            = T[0];
-		c.ty            = T[1];
-		p.dirty         = true;
-		const Real fx   = -N * nx - T[0], fy = -N * ny - T[1]; // on body 1
-		const Real nxf  = nx * fy - ny * fx;                   // z of n x f
-		loads[id1].fx += fx;
-		loads[id1].fy += fy;
-		loads[id1].torque += (r1 - 0.5 * h) * nxf;
-		loads[id2].fx -= fx;
-		loads[id2].fy -= fy;
-		loads[id2].torque += (r2 - 0.5 * h) * nxf;
-		if (sumStress) {
-			sxx -= fx * bx;
-			sxy -= fx * by;
-			syx -= fy * bx;
-			syy -= fy * by;
-		}
-		if (storeOutcomes) outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
-		};
-	// the entries whose disks are gone, ended in place
+	// The entries in chunks, each in two passes (results/throughput_contact_filter.md):
+	// - which entries are real or touching, with their branches: a loop over the pairs and disks in order, without a
+	//   branch on the answer. In one loop over every entry the branch on it, taken by the 60 % that stay potential
+	//   contacts, follows no pattern a predictor learns, and each miss held up the loads of the entries after it: at
+	//   n = 16 000, where those come from L3, the step was ~8 % slower for it;
+	// - the step of those entries alone, in the container's order (the same sums as one loop, bit for bit), their
+	//   records prefetched first.
+	// (Disks are not changed by the contact step, so the branches of a chunk made before its steps are theirs.)
 	const auto bodiesGone = [&](const Pair& p) {
 		return size_t(p.slot1) >= nBodies || size_t(p.slot2) >= nBodies || disks[p.slot1].radius < 0 || disks[p.slot2].radius < 0;
 	};
-	if (filterChunk == 0) {
-		for (size_t i = 0; i < nContacts; i++) {
+	constexpr size_t chunk = 128;
+	size_t           active[chunk];
+	Branch           branches[chunk];
+	for (size_t begin = 0; begin < nContacts; begin += chunk) {
+		const size_t end = std::min(nContacts, begin + chunk);
+		size_t       m   = 0;
+		for (size_t i = begin; i < end; i++) {
 			const Pair& p = pairs[i];
-			if (bodiesGone(p)) {
-				endContact(scene, i);
+			if (bodiesGone(p)) { // ended below, in its place
+				active[m++] = i;
 				continue;
 			}
 			const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
 			const Branch b = branch(s1, s2, p, i, periodic, hSize, *scene);
-			if (!p.real && b.x * b.x + b.y * b.y > (s1.radius + s2.radius) * (s1.radius + s2.radius)) continue; // still apart
-			stepEntry(i, b);
+			const Real   R = s1.radius + s2.radius;
+			branches[m]    = b;
+			active[m]      = i;
+			m += p.real | !(b.x * b.x + b.y * b.y > R * R); // not still apart
 		}
-	} else {
-		constexpr size_t most = 512;
-		const size_t     chunk = std::min(most, size_t(std::abs(filterChunk)));
-		const bool       ahead = filterChunk > 0;
-		size_t           active[most];
-		Branch           branches[most];
-		for (size_t begin = 0; begin < nContacts; begin += chunk) {
-			const size_t end = std::min(nContacts, begin + chunk);
-			size_t       m   = 0;
-			for (size_t i = begin; i < end; i++) {
-				const Pair& p = pairs[i];
-				if (bodiesGone(p)) {
-					active[m++] = i;
-					continue;
-				}
-				const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
-				const Branch b = branch(s1, s2, p, i, periodic, hSize, *scene);
-				const Real   R = s1.radius + s2.radius;
-				branches[m]    = b;
-				active[m]      = i;
-				m += p.real | !(b.x * b.x + b.y * b.y > R * R);
+		for (size_t j = 0; j < m; j++) {
+			const char* record = reinterpret_cast<const char*>(&contacts[active[j]]);
+			__builtin_prefetch(record, 1);
+			__builtin_prefetch(record + sizeof(Contact) - 1, 1);
+		}
+		for (size_t j = 0; j < m; j++) {
+			const size_t i = active[j];
+			if (bodiesGone(pairs[i])) {
+				endContact(scene, i);
+				continue;
 			}
-			for (size_t j = 0; j < m && ahead; j++) {
-				const char* record = reinterpret_cast<const char*>(&contacts[active[j]]);
-				__builtin_prefetch(record, 1);
-				__builtin_prefetch(record + sizeof(Contact) - 1, 1);
+			Pair&            p   = pairs[i];
+			const Body::id_t id1 = p.slot1, id2 = p.slot2; // slots
+			const Disk &s1 = disks[id1], &s2 = disks[id2];
+			const auto [bx, by, dvx, dvy] = branches[j];
+			const bool wasReal = p.real;
+			const Real r1 = s1.radius, r2 = s2.radius;
+			const Real distSq = bx * bx + by * by;
+			const Real dist = std::sqrt(distSq);
+			const Real inv  = 1 / dist; // one division for the three below (YADE's Ig2 divides for each)
+			const Real nx = bx * inv, ny = by * inv;
+			const Real h  = r1 + r2 - dist;
+			if (!(h > 0)) { // the contact ends: no force at a distance
+				if (wasReal) endContact(scene, i);
+				continue;
 			}
-			for (size_t j = 0; j < m; j++) {
-				const size_t i = active[j];
-				if (bodiesGone(pairs[i])) endContact(scene, i);
-				else
-					stepEntry(i, branches[j]);
+			if (!wasReal) makeReal(scene, i);
+			Contact& c = contacts[i];
+			// geometry, as Ig2_Sphere_Sphere_ScGeom and ScGeom::precompute in the plane: the rotation of the normal is
+			// about z, and T (in the plane) turns with it; a disk's spin is normal to n, so the twist about n is zero
+			const Real turn = wasReal ? c.nx * ny - c.ny * nx : 0; // z of old normal x new normal
+			double     T[2] = { c.tx - c.ty * turn, c.ty + c.tx * turn };
+			c.nx            = nx;
+			c.ny            = ny;
+			// relative velocity at the contact, with YADE's anti-ratcheting branch lengths; spin x (-r2 n) - spin x (r1 n)
+			const Real   alpha = (r1 + r2) * inv; // (r1 + r2) / (r1 + r2 - h)
+			const Real   spin  = r1 * s1.spin + r2 * s2.spin;
+			const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
+			const Real   rvn = rvx * nx + rvy * ny;
+			const double inc[2] = { (rvx - rvn * nx) * dt, (rvy - rvn * ny) * dt };
+			// the law (cohesive_tensile::contact_step, as CohesiveTensilePhys::step<2>)
+			double     prev = c.prevHdot;
+			const Real N    = cohesive_tensile::contact_step<2>(c.kn, c.ks, c.zeta, c.pullOff, c.mu, h, -(dvx * nx + dvy * ny), prev,
+                                                         extrapolateRate, T, inc);
+			c.prevHdot      = prev;
+			c.tx            = T[0];
+			c.ty            = T[1];
+			p.dirty         = true;
+			const Real fx   = -N * nx - T[0], fy = -N * ny - T[1]; // on body 1
+			const Real nxf  = nx * fy - ny * fx;                   // z of n x f
+			loads[id1].fx += fx;
+			loads[id1].fy += fy;
+			loads[id1].torque += (r1 - 0.5 * h) * nxf;
+			loads[id2].fx -= fx;
+			loads[id2].fy -= fy;
+			loads[id2].torque += (r2 - 0.5 * h) * nxf;
+			if (sumStress) {
+				sxx -= fx * bx;
+				sxy -= fx * by;
+				syx -= fy * bx;
+				syy -= fy * by;
 			}
+			if (storeOutcomes) outcomes[i] = Outcome { h, N, s1.x + (r1 - 0.5 * h) * nx, s1.y + (r1 - 0.5 * h) * ny, inc[0], inc[1] };
 		}
 	}
 	if (sumStress) {

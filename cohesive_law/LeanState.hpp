@@ -168,7 +168,7 @@ struct LeanState {
 	};
 	// (at the steps that are multiples of reorderPeriod: the slots first reordered, by the contacts or, with 0, by id)
 	// (storeOutcomes false: the outcomes left unstored, for a step after which no write-back comes)
-	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes = true, long filterChunk = 0);
+	void contactStep(Scene* scene, bool extrapolateRate, bool sumStress, long reorderPeriod, StressSums& sums, bool storeOutcomes = true);
 	// One leapfrog step of every body (DiskNewtonIntegrator's), forces = scene->forces plus the loads not added there
 	void integrate(Scene* scene, DiskNewtonIntegrator& newton);
 
