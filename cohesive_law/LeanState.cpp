@@ -373,11 +373,17 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 				continue;
 			}
 			const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
-			const Branch b = branch(s1, s2, p, i, periodic, hSize, *scene);
-			const Real   R = s1.radius + s2.radius;
-			branches[m]    = b;
-			active[m]      = i;
-			m += p.real | !(b.x * b.x + b.y * b.y > R * R); // not still apart
+			const auto [bx, by, dvx, dvy] = branch(s1, s2, p, i, periodic, hSize, *scene);
+			const Real R = s1.radius + s2.radius;
+			// stored a component at a time: a copy of the whole Branch went through the stack, and its 16-byte
+			// reloads of 8-byte stores could not be forwarded (a fifth of the step, perf)
+			Branch& b = branches[m];
+			b.x       = bx;
+			b.y       = by;
+			b.vx      = dvx;
+			b.vy      = dvy;
+			active[m] = i;
+			m += p.real | !(bx * bx + by * by > R * R); // not still apart
 		}
 		for (size_t j = 0; j < m; j++) {
 			const char* record = reinterpret_cast<const char*>(&contacts[active[j]]);
