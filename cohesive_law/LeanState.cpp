@@ -352,8 +352,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 	// The entries in chunks, each in two passes (results/throughput_contact_filter.md):
 	// - which entries are real or touching, with their branches: a loop over the pairs and disks in order, without a
 	//   branch on the answer. In one loop over every entry the branch on it, taken by the 60 % that stay potential
-	//   contacts, follows no pattern a predictor learns, and each miss held up the loads of the entries after it: at
-	//   n = 16 000, where those come from L3, the step was ~8 % slower for it;
+	//   contacts, follows no pattern a predictor learns, and (the likeliest reading) each miss held up the loads of
+	//   the entries after it: at n = 16 000, where those come from L3, one loop was 8-10 % slower, at 1000 1 %;
 	// - the step of those entries alone, in the container's order (the same sums as one loop, bit for bit), their
 	//   records prefetched first.
 	// (Disks are not changed by the contact step, so the branches of a chunk made before its steps are theirs.)
