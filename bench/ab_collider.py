@@ -3,8 +3,9 @@
 # SEGMENTS pairs of STEPS-step runs, the first of each pair alternating, timed with the process's CPU time and YADE's
 # timing of the engines (the collider under either name).
 # Usage: bin/yade -j 1 -n -x bench/ab_collider.py N SEGMENTS STEPS WARM [A B]
-# A, B: two ways (bench/engine_ways.py: 'sweep' or 'grid', with attributes set or not), by default sweep and grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one
-# RESULT line: A / B per pair (> 1: B is faster).
+# A, B: two ways (bench/engine_ways.py: 'sweep' or 'grid', with engines' attributes set or not), by default sweep and
+# grid. Prints per way the medians of ns per disk-step (whole step and per engine), and one RESULT line: A / B per pair
+# (> 1: B is faster).
 import statistics
 import sys
 import time
@@ -27,12 +28,15 @@ if names[0] == names[1]:
     raise SystemExit(f'ab_collider: A = B = {names[0]!r}: allowed two different ways')
 ways = {name: parse_way(name, 'ab_collider') for name in names}
 scenes = {}
-for way in ways:
+for way in ways:  # both scenes built (and their attributes checked) before either runs
     scenes[way] = 0 if not scenes else O.addScene()
     O.switchToScene(scenes[way])
     shear_scene(n, ways[way], 'ab_collider')
+for way in ways:
+    O.switchToScene(scenes[way])
     O.timingEnabled = True
-    O.run(warm, True)
+    if warm:  # O.run(0) would run until paused
+        O.run(warm, True)
 
 
 def engine_name(e):

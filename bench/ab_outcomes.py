@@ -23,7 +23,8 @@ cell = load_cell(n)
 order_disks(cell, 'saved')
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'])
 step = O.engines[0]
-O.run(warm, True)
+if warm:  # O.run(0) would run until paused
+    O.run(warm, True)
 ns = {True: [], False: []}
 for s in range(segments):
     for forecast in ((True, False) if s % 2 == 0 else (False, True)):

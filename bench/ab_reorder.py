@@ -32,7 +32,8 @@ cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean=True, own_arrays=True)
 loop = next(e for e in scene_engines() if isinstance(e, DiskContactLoop))
-O.run(warm, True)
+if warm:  # O.run(0) would run until paused
+    O.run(warm, True)
 ns = {1000: [], 0: []}
 for s in range(segments):
     for period in ((1000, 0) if s % 2 == 0 else (0, 1000)):

@@ -48,7 +48,8 @@ def run(sort):
     O.load(str(aged))
     collider = next(e for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider))
     collider.sortPeriod = SORT_PERIOD if sort else 0  # sorted: at the collider's first run after the load, then as the scenes
-    O.run(warm, True)
+    if warm:  # O.run(0) would run until paused
+        O.run(warm, True)
     t0 = time.process_time()
     O.run(steps, True)
     return n * steps / (time.process_time() - t0), mean_gap(), collider.sorts

@@ -31,7 +31,8 @@ for e in engines:
         e.every = stress_every
 set_engines(engines)
 n = sum(1 for b in O.bodies if b.dynamic)
-O.run(warm, True)
+if warm:  # O.run(0) would run until paused
+    O.run(warm, True)
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0

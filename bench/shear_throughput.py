@@ -24,7 +24,8 @@ warm = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
 cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))
 ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean', verlet=verlet)
-O.run(warm, True)  # the contacts' tangential springs build up again
+if warm:  # O.run(0) would run until paused
+    O.run(warm, True)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0

@@ -23,15 +23,18 @@ if len(set(names)) != len(names):
 ways = {name: parse_way(name, 'size_ratio') for name in names}
 n_small, n_large, segments, steps, warm = parse(sys.argv[1:6], 'size_ratio')
 scenes = {}
-for name in names:
+for name in names:  # every scene built (and its attributes checked) before any runs
     for n in (n_small, n_large):
         scenes[name, n] = 0 if not scenes else O.addScene()
         O.switchToScene(scenes[name, n])
         shear_scene(n, ways[name], 'size_ratio')
+for key in scenes:
+    O.switchToScene(scenes[key])
+    if warm:  # O.run(0) would run until paused
         O.run(warm, True)
 
 ns = {name: {n_small: [], n_large: []} for name in names}
-for s in range(segments):  # one pair per name and segment, the first size alternating with the segment
+for s in range(segments):  # one pair per way and segment, the first size alternating with the segment
     for name in names:
         def run(n, count):
             O.switchToScene(scenes[name, n])

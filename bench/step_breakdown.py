@@ -28,7 +28,8 @@ cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))  # as bench/shear_throughput.py
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean=True, own_arrays=True, verlet=verlet)
 O.timingEnabled = True
-O.run(warm, True)
+if warm:  # O.run(0) would run until paused
+    O.run(warm, True)
 before = {type(e).__name__: (e.execTime, e.execCount) for e in scene_engines()}
 t0 = time.process_time()
 O.run(steps, True)
