@@ -368,8 +368,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		size_t       m   = 0;
 		for (size_t i = begin; i < end; i++) {
 			const Pair& p = pairs[i];
-			if (bodiesGone(p)) { // ended below, in its place
-				active[m++] = i;
+			if (bodiesGone(p)) { // ended here: it adds nothing to any sum, so its place in the order does not matter
+				endContact(scene, i);
 				continue;
 			}
 			const Disk &s1 = disks[p.slot1], &s2 = disks[p.slot2];
@@ -392,10 +392,6 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 		}
 		for (size_t j = 0; j < m; j++) {
 			const size_t i = active[j];
-			if (bodiesGone(pairs[i])) {
-				endContact(scene, i);
-				continue;
-			}
 			Pair&            p   = pairs[i];
 			const Body::id_t id1 = p.slot1, id2 = p.slot2; // slots
 			const Disk &s1 = disks[id1], &s2 = disks[id2];
