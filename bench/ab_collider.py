@@ -13,6 +13,7 @@ import time
 from yade import O
 
 from bench.engine_ways import parse_way, shear_scene
+from bench.yade_cell import warm_up
 from contact_engines import scene_engines
 
 if len(sys.argv) not in (5, 7):
@@ -35,8 +36,7 @@ for way in ways:  # both scenes built (and their attributes checked) before eith
 for way in ways:
     O.switchToScene(scenes[way])
     O.timingEnabled = True
-    if warm:  # O.run(0) would run until paused
-        O.run(warm, True)
+    warm_up(warm)
 
 
 def engine_name(e):

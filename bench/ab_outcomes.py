@@ -10,7 +10,7 @@ import time
 from yade import O
 
 from bench.dense_lattice import load_cell, order_disks
-from bench.yade_cell import shear_cell
+from bench.yade_cell import shear_cell, warm_up
 
 args = [int(a) for a in sys.argv[1:]]
 if not args:
@@ -23,8 +23,7 @@ cell = load_cell(n)
 order_disks(cell, 'saved')
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'])
 step = O.engines[0]
-if warm:  # O.run(0) would run until paused
-    O.run(warm, True)
+warm_up(warm)
 ns = {True: [], False: []}
 for s in range(segments):
     for forecast in ((True, False) if s % 2 == 0 else (False, True)):

@@ -16,7 +16,7 @@ from yade import O
 from yade.wrapper import DiskContactLoop
 
 from bench.dense_lattice import load_cell, order_disks
-from bench.yade_cell import shear_cell
+from bench.yade_cell import shear_cell, warm_up
 from contact_engines import scene_engines
 
 n = int(sys.argv[1])
@@ -32,8 +32,7 @@ cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean=True, own_arrays=True)
 loop = next(e for e in scene_engines() if isinstance(e, DiskContactLoop))
-if warm:  # O.run(0) would run until paused
-    O.run(warm, True)
+warm_up(warm)
 ns = {1000: [], 0: []}
 for s in range(segments):
     for period in ((1000, 0) if s % 2 == 0 else (0, 1000)):

@@ -16,7 +16,7 @@ from yade import O
 from yade.wrapper import SpatiallyOrderedCollider
 
 from bench.dense_lattice import CELLS, SHEAR_RATE, load_cell
-from bench.yade_cell import shear_cell
+from bench.yade_cell import shear_cell, warm_up
 from contact_engines import scene_engines
 from contact_order import mean_gap
 
@@ -48,8 +48,7 @@ def run(sort):
     O.load(str(aged))
     collider = next(e for e in scene_engines() if isinstance(e, SpatiallyOrderedCollider))
     collider.sortPeriod = SORT_PERIOD if sort else 0  # sorted: at the collider's first run after the load, then as the scenes
-    if warm:  # O.run(0) would run until paused
-        O.run(warm, True)
+    warm_up(warm)
     t0 = time.process_time()
     O.run(steps, True)
     return n * steps / (time.process_time() - t0), mean_gap(), collider.sorts

@@ -11,6 +11,7 @@ from yade import O
 from yade.wrapper import InsertionSortCollider, LayerStressIntegrator
 
 from bench.dense_lattice import CELLS
+from bench.yade_cell import warm_up
 from contact_engines import COLLIDER_TARGET_INTERV, lean_engines, scene_engines, set_engines
 
 INCLINE_STATE = CELLS / 'incline_Bo50_theta25_H30_L40' / 'state.yade.gz'
@@ -31,8 +32,7 @@ for e in engines:
         e.every = stress_every
 set_engines(engines)
 n = sum(1 for b in O.bodies if b.dynamic)
-if warm:  # O.run(0) would run until paused
-    O.run(warm, True)
+warm_up(warm)
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0

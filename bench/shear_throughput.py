@@ -13,7 +13,7 @@ import time
 from yade import O
 
 from bench.dense_lattice import load_cell, order_disks
-from bench.yade_cell import shear_cell
+from bench.yade_cell import shear_cell, warm_up
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 5000
@@ -24,8 +24,7 @@ warm = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
 cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))
 ctrl = shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean, own_arrays=path == 'lean', verlet=verlet)
-if warm:  # O.run(0) would run until paused
-    O.run(warm, True)  # the contacts' tangential springs build up again
+warm_up(warm)  # the contacts' tangential springs build up again
 t0, w0 = time.process_time(), time.perf_counter()  # CPU time of this process: a loaded machine distorts it less than wall time
 O.run(steps, True)
 cpu, wall = time.process_time() - t0, time.perf_counter() - w0

@@ -15,6 +15,7 @@ from yade import O
 
 from bench.engine_ways import parse_way, shear_scene
 from bench.size_ratio_common import alternate, parse, result_line
+from bench.yade_cell import warm_up
 
 spec = sys.argv[6] if len(sys.argv) > 6 else 'grid'
 names = spec.split(';') if ';' in spec or ':' in spec else spec.split(',')
@@ -30,8 +31,7 @@ for name in names:  # every scene built (and its attributes checked) before any 
         shear_scene(n, ways[name], 'size_ratio')
 for key in scenes:
     O.switchToScene(scenes[key])
-    if warm:  # O.run(0) would run until paused
-        O.run(warm, True)
+    warm_up(warm)
 
 ns = {name: {n_small: [], n_large: []} for name in names}
 for s in range(segments):  # one pair per way and segment, the first size alternating with the segment

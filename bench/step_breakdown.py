@@ -13,7 +13,7 @@ import time
 from yade import O
 
 from bench.dense_lattice import load_cell, order_disks
-from bench.yade_cell import shear_cell
+from bench.yade_cell import shear_cell, warm_up
 from contact_engines import scene_engines
 
 n = int(sys.argv[1])
@@ -28,8 +28,7 @@ cell = load_cell(n)
 order_disks(cell, os.environ.get('BENCH_DISK_ORDER', 'saved'))  # as bench/shear_throughput.py
 shear_cell(cell['L'], cell['H'], cell['xy'], cell['disks'], lean=True, own_arrays=True, verlet=verlet)
 O.timingEnabled = True
-if warm:  # O.run(0) would run until paused
-    O.run(warm, True)
+warm_up(warm)
 before = {type(e).__name__: (e.execTime, e.execCount) for e in scene_engines()}
 t0 = time.process_time()
 O.run(steps, True)

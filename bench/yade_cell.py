@@ -45,3 +45,9 @@ def save_steady_cell(n, ctrl, strain, **extra):
         disks.append([x[0], x[1], b.shape.radius, v[0], v[1], b.state.angVel[2]])
     save_cell(n, {'L': h[0, 0], 'H': h[1, 1], 'xy': h[0, 1], 'strain': strain, 'syy': ctrl.stress[1, 1], 'disks': disks, **extra})
     print(f'RESULT cell n={n} L={h[0, 0]:.3f} H={h[1, 1]:.3f} xy={h[0, 1]:.3f} syy={ctrl.stress[1, 1]:.3f}', flush=True)
+
+
+def warm_up(steps):
+    """Runs the current scene `steps` steps first; none for 0 (O.run(0) would run until paused)."""
+    if steps:
+        O.run(steps, True)
