@@ -205,6 +205,8 @@ TRANSIENT ?= 1
 TOL_REL ?= 0.02
 TOL_ABS ?= 0.005
 MAX_STEPS ?= 30000000
+# the adaptive stop averages over at least MIN_WINDOW strain units (and 8 independent samples): common/steady.py
+MIN_WINDOW ?= 10
 SHEAR_OPTS ?=
 # the grid: the paper's at kappa = kn/P = 1e4, a coarser one at 1e5, a few points at 1e3 and 1e6, and the
 # points that test which combination of eta and kappa mu* depends on (results/campaign.md); cheap ones first
@@ -213,11 +215,13 @@ CAMPAIGN_POINTS := $(call grid,1e4,0 10 30,0.3 0.2 0.1 0.05 0.025 0.01) $(call g
   $(call grid,3e4 9e4,30,0.1 0.025) $(call grid,1e3,0 10,0.2 0.1 0.025) \
   $(call grid,1e4,50 70,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,50 70,0.2 0.1 0.025) $(call grid,1e6,10 30,0.1) \
   $(call grid,1.4e5,30,0.1 0.025) $(call grid,1e6,70,0.1) $(call grid,2e5,30,0.1) $(call grid,1e6,10 30 70,0.2) \
-  $(call grid,1e6,50,0.1 0.2) $(call grid,1e6,10 70 30 50,0.025) $(call grid,1e6,0,0.1 0.2 0.025)
+  $(call grid,1e6,50,0.1 0.2) $(call grid,1e6,10 70 30 50,0.025) $(call grid,1e6,0,0.1 0.2 0.025) \
+  $(call grid,1e4 1e5 1e6,2 5,0.2 0.1 0.025) $(call grid,1e7,10 30 70,0.2 0.1 0.025)
 # (eta / kappa^alpha, which collapsed the first points at I = 0.1, equal to that of eta = 10, kappa = 1e4 at eta = 70
 # and 30: the points that can falsify it, results/campaign.md; then kappa = 1e6 at I = 0.2, the fall of mu* with kappa
 # at a second I; then eta = 50 at kappa = 1e6, how that fall grows with eta; then kappa = 1e6 at I = 0.025, that fall
-# near the quasi-static end; then eta = 0 at kappa = 1e6, where that fall should vanish)
+# near the quasi-static end; then eta = 0 at kappa = 1e6, where that fall should vanish; then issue 37: small cohesion,
+# eta = 2 and 5, and the rigid limit, kappa = 1e7)
 # `make shear ETA="0 30" I="0.05 0.1" KAPPA=1e5` runs that grid instead (what is not given: the paper's values)
 ETA ?=
 I ?=
@@ -230,7 +234,7 @@ opts_tag = $(if $(strip $(1)),_$(subst =,,$(subst $(space),_,$(strip $(1)))))
 # combines them: the wall time to an answer falls as cores are added)
 REPLICAS ?= 1
 replica_tol = $(shell awk 'BEGIN { print $(1) * sqrt($(REPLICAS)) }')
-SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_steps$(MAX_STEPS)_from$(TRANSIENT)$(if $(filter-out 1,$(REPLICAS)),_rep$(REPLICAS))$(call opts_tag,$(SHEAR_OPTS))
+SHEAR_DIR := $(RESULTS)/shear_n$(N)_rel$(TOL_REL)_abs$(TOL_ABS)_max$(STRAIN)_steps$(MAX_STEPS)_from$(TRANSIENT)_win$(MIN_WINDOW)$(if $(filter-out 1,$(REPLICAS)),_rep$(REPLICAS))$(call opts_tag,$(SHEAR_OPTS))
 point_word = $(word $(2),$(subst :, ,$(1)))
 replica_tags := $(if $(filter-out 1,$(REPLICAS)),$(addprefix _s,$(shell seq 2 $(REPLICAS))))
 SHEAR_RUNS := $(foreach p,$(SHEAR_POINTS),$(foreach r,_s1 $(replica_tags),$(SHEAR_DIR)/k$(call point_word,$(p),1)/I$(call point_word,$(p),3)_eta$(call point_word,$(p),2)$(filter-out _s1,$(r))/summary.json))
@@ -281,7 +285,7 @@ SLURM_TIME_INCLINE ?= 1-00:00:00
 launch = $(if $(filter slurm,$(LAUNCH)),bash setup/slurm_run.sh $(@D) $(1) $(2) -- $(3),$(3) >> $(@D).log 2>&1)
 
 # every variable that reaches a run, checked by the scenes' own rules before any run starts
-CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
+CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS MIN_WINDOW SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
   DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS LAUNCH
 .PHONY: check-vars
 check-vars:
@@ -310,7 +314,7 @@ shear_eta = $(patsubst eta%,%,$(word 2,$(call shear_point,$(1))))
 shear_seed = $(if $(word 3,$(call shear_point,$(1))),seed=$(patsubst s%,%,$(word 3,$(call shear_point,$(1)))))
 shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_kappa,$*) $(call shear_seed,$*) n=$(N) \
   strain=$(STRAIN) transient_strain=$(TRANSIENT) target_rel_error=$(call replica_tol,$(TOL_REL)) \
-  target_error=$(call replica_tol,$(TOL_ABS)) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
+  target_error=$(call replica_tol,$(TOL_ABS)) min_window_strain=$(MIN_WINDOW) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
 $(SHEAR_DIR)/%/summary.json: | plugin check-vars
 	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
 	  $(call launch,cf-shear-$(subst /,-,$*),$(SLURM_TIME_SHEAR),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args)) \

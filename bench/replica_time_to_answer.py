@@ -34,7 +34,7 @@ def error_at(series, strain, min_strain=1.0):
     """(mu*, err) from the rows up to `strain`, over the steady window the stop rule finds there."""
     keep = series['strain'] <= strain
     part = {c: v[keep] for c, v in series.items()}
-    _, f, _ = shear_target_reached(part, min_strain, np.inf)
+    _, f, _ = shear_target_reached(part, min_strain, np.inf, min_window=0, min_independent=0)  # the error at any strain
     return (f['mean'], f['err']) if f else (np.nan, np.inf)
 
 

@@ -8,7 +8,13 @@ keep at least MIN_BLOCKS blocks, which is the plateau (or a slight overestimate 
 import numpy as np
 
 MIN_BLOCKS = 16
-MIN_WINDOW_STRAIN = 2.0  # the adaptive stop averages over at least this much strain
+# The adaptive stop averages over at least MIN_WINDOW_STRAIN and over at least MIN_INDEPENDENT independent samples
+# (independent_samples). With 2 strain units, the error of a few blocks is itself uncertain by ~20 %, and a stop
+# on the first estimate below the target favours low fluctuations (issue 37: eta = 0, I = 0.05 stopped after 2.7
+# strain units, 3 sigma from LAMMPS). The committed runs' correlation strain of mu* is 0.05-0.2 (0.5 at eta = 70,
+# I = 0.01): 10 strain units hold >= 10 independent samples everywhere (docs/averaging_rule.md).
+MIN_WINDOW_STRAIN = 10.0
+MIN_INDEPENDENT = 8
 
 
 def steady_window(strain, transient_strain):
@@ -79,6 +85,15 @@ def friction_from_stress(time, int_sxy, int_syy, window):
     _, err = mean_and_error(-sxy - mu * syy)
     return {'mean': float(mu), 'err': float(err / abs(myy)),
             'sxy': {'mean': mxy, 'err': exy}, 'syy': {'mean': myy, 'err': eyy}}
+
+
+def independent_samples(x):
+    """How many independent samples x holds: its length times (naive error / block-averaging error)^2, the
+    length over the statistical inefficiency. NaN for a series too short to block."""
+    levels = blocking_levels(x)
+    if not levels or levels[0][1] == 0:
+        return float('nan')
+    return len(x) * (levels[0][1] / max(e for _, e in levels)) ** 2
 
 
 def error_plateau(x, growth=1.1):
@@ -168,14 +183,16 @@ def window_drift(series, window, mu=None):
     return {'mu_star': drift(-sxy - mu * syy), 'syy': drift(syy), 'nu': drift(np.asarray(series['nu'])[w])}
 
 
-def shear_target_reached(series, min_strain, target, rel_target=0.0):
+def shear_target_reached(series, min_strain, target, rel_target=0.0, min_window=MIN_WINDOW_STRAIN,
+                         min_independent=MIN_INDEPENDENT):
     """The adaptive stop of plane shear: over the data's steady window (shear_steady_window), spanning at
-    least MIN_WINDOW_STRAIN, mu* is known to +-max(target, rel_target |mu*|) (target_reached) and no signal
+    least min_window strain units and min_independent independent samples of the linearised mu*
+    (independent_samples), mu* is known to +-max(target, rel_target |mu*|) (target_reached) and no signal
     drifts over the window by more than STOP_DRIFT_Z (MSER trades bias for variance: it leaves a bias of
     the order of the error, which the drift bounds). Returns (reached, friction_from_stress result or None,
     transient strain)."""
     w, start, _ = shear_steady_window(series, min_strain)
-    if len(w) < 2 or series['strain'][w[-1]] - series['strain'][w[0]] < MIN_WINDOW_STRAIN:
+    if len(w) < 2 or series['strain'][w[-1]] - series['strain'][w[0]] < min_window - 1e-9:
         return False, None, start
     _, f = target_reached(series['time'], series['int_sxy'], series['int_syy'], w, target)
     if f is None:
@@ -185,4 +202,9 @@ def shear_target_reached(series, min_strain, target, rel_target=0.0):
     if reached:
         z = window_drift(series, w, f['mean'])
         reached = all(abs(v) <= STOP_DRIFT_Z for v in z.values() if np.isfinite(v))
+    if reached and min_independent > 0:
+        t = np.asarray(series['time'])[w]
+        sxy = interval_means(t, np.asarray(series['int_sxy'])[w])
+        syy = interval_means(t, np.asarray(series['int_syy'])[w])
+        reached = independent_samples(-sxy - f['mean'] * syy) >= min_independent
     return reached, f, start

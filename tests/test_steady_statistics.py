@@ -144,7 +144,8 @@ def test_relative_target_stops_later_for_a_tighter_target_and_never_inside_the_t
     stops = {}
     for rel in (0.02, 0.01):
         for end in range(500, n + 1, 100):
-            ok, f, start = shear_target_reached({k: v[:end + 1] for k, v in series.items()}, 1.0, 0.0, rel)
+            ok, f, start = shear_target_reached({k: v[:end + 1] for k, v in series.items()}, 1.0, 0.0, rel,
+                                                 min_window=2.0)
             if ok:
                 stops[rel] = end
                 break
@@ -154,3 +155,39 @@ def test_relative_target_stops_later_for_a_tighter_target_and_never_inside_the_t
         assert ok and left < 2 * f['syy']['err'], (rel, start, left, f['syy']['err'])
         assert abs(f['mean'] - 1.0) < 3 * rel
     assert 2.5 < stops[0.01] / stops[0.02] < 6, stops
+
+
+def test_independent_samples_match_ar1_inefficiency():
+    """AR(1) with phi = 0.9 holds n (1 - phi)/(1 + phi) independent samples: 1/19 of its length (the block error's
+    25 % scatter, squared, bounds the estimate to a factor ~1.6)."""
+    from common.steady import independent_samples
+    rng = np.random.default_rng(11)
+    n = 2 ** 16
+    assert independent_samples(ar1(n, 0.9, 1.0, rng)) == pytest.approx(n / 19, rel=0.4)
+    assert independent_samples(rng.normal(0, 1, n)) == pytest.approx(n, rel=0.3)
+
+
+def test_adaptive_stop_averages_over_at_least_the_minimum_window():
+    """A loose target that 2 strain units of noise already meet: the stop waits for min_window strain units of
+    steady window (10 by default), and stops as soon as it has them."""
+    from common.steady import MIN_WINDOW_STRAIN, shear_target_reached
+    rng = np.random.default_rng(5)
+    n = 3000
+    strain = np.arange(n + 1) * 0.01
+    syy = 1 + 0.01 * rng.normal(0, 1, n + 1)
+    sxy = -(0.5 * syy + 0.01 * rng.normal(0, 1, n + 1))
+    t = strain / 0.1
+    series = {'strain': strain, 'time': t, 'nu': 0.8 + 0.001 * rng.normal(0, 1, n + 1),
+              'int_syy': np.concatenate([[0], np.cumsum(syy[1:] * np.diff(t))]),
+              'int_sxy': np.concatenate([[0], np.cumsum(sxy[1:] * np.diff(t))])}
+
+    def first_stop(**kw):
+        for end in range(100, n + 1, 50):
+            ok, f, start = shear_target_reached({k: v[:end + 1] for k, v in series.items()}, 1.0, 0.05, **kw)
+            if ok:
+                return strain[end] - start
+        return None
+
+    assert MIN_WINDOW_STRAIN == 10.0
+    assert 10.0 <= first_stop() < 10.6
+    assert 2.0 <= first_stop(min_window=2.0) < 2.6

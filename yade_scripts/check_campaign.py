@@ -15,7 +15,7 @@ from shear_params import check as check_shear  # noqa: E402
 
 # variable: scene parameter it becomes (for the message)
 SHEAR_VARS = {'N': 'n', 'STRAIN': 'strain', 'TRANSIENT': 'transient_strain', 'TOL_REL': 'target_rel_error',
-              'TOL_ABS': 'target_error', 'MAX_STEPS': 'max_steps'}
+              'TOL_ABS': 'target_error', 'MAX_STEPS': 'max_steps', 'MIN_WINDOW': 'min_window_strain'}
 INCLINE_VARS = {'H': 'H', 'LENGTH': 'L', 'KAPPA_INCLINE': 'kappa', 'DURATION': 'duration',
                 'TRANSIENT_TIME': 'transient', 'RAMP_RATE': 'ramp_rate', 'RAMP_TRANSIENT': 'transient'}
 

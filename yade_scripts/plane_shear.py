@@ -217,7 +217,8 @@ while ctrl.strain < p['strain'] - 1e-12:
     print(f'strain {ctrl.strain:.2f} / {p["strain"]:g}  ({time.time() - wall_start:.0f} s)', flush=True)
     if p['target_error'] > 0 or p['target_rel_error'] > 0:  # adaptive run length (rule: common.steady)
         cols = {c: np.array([r[COLUMNS.index(c)] for r in recorder.rows]) for c in ('strain', 'time', 'int_sxy', 'int_syy', 'nu')}
-        reached, f, start = shear_target_reached(cols, p['transient_strain'], p['target_error'], p['target_rel_error'])
+        reached, f, start = shear_target_reached(cols, p['transient_strain'], p['target_error'], p['target_rel_error'],
+                                                   min_window=p['min_window_strain'])
         if reached:
             print(f"target reached at strain {ctrl.strain:.2f} (averaged from {start:.2f}): "
                   f"mu* = {f['mean']:.4f} +- {f['err']:.4f}", flush=True)

@@ -58,6 +58,8 @@ PARAMETERS = {
     'target_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_error; 0 = run to strain)'),
     'target_rel_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_rel_error |mu*|, '
                          'or to target_error if larger; 0 = not relative)'),
+    'min_window_strain': (10.0, lambda v: 0 <= v <= 1e4, 'in [0, 1e4] (the adaptive stop averages over at least this '
+                          'much strain, and 8 independent samples: common.steady)'),
     'max_steps': (0, lambda v: v >= 0 and v == int(v), 'an integer >= 0 (time steps of shear at most; 0 = no cap)'),
     'record_strain': (0.01, lambda v: 0 < v <= 1, 'in (0, 1] (strain between records)'),
     'checkpoint_strain': (1.0, lambda v: 0 < v, '> 0 (strain between appends to the series and stop-rule checks)'),
@@ -88,7 +90,7 @@ def check(params):
 
 
 # what a continued run may change: how long it runs and when it stops (not the physics, the records or the seed)
-RESUME_MAY_DIFFER = ('strain', 'target_error', 'target_rel_error', 'max_steps', 'checkpoint_strain', 'state_every',
+RESUME_MAY_DIFFER = ('strain', 'target_error', 'target_rel_error', 'min_window_strain', 'max_steps', 'checkpoint_strain', 'state_every',
                      'transient_strain', 'engines', 'out')
 
 # settings a warm start must share with the run it starts from (I and eta may differ)
