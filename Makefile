@@ -8,7 +8,7 @@ PREFIX := $(BUILD)/prefix
 # The cached YADE install (setup/build_yade.sh prints it; --check fails instead of building).
 yade_install = $(shell setup/build_yade.sh --check 2>/dev/null | tail -n 1)
 
-.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-breakdown bench-incline bench-instructions bench-order bench-reorder bench-size-ratio bench-outcomes bench-collider stability accuracy-cost time-to-answer profile clean
+.PHONY: help setup deps cluster-deps yade plugin test test-all test-kernel bench bench-shear bench-deps bench-lammps bench-n bench-incline stability accuracy-cost time-to-answer clean
 help:
 	@echo "make setup        install Debian packages, build YADE once per machine (cached), build the plugin"
 	@echo "make test         the fast tier: kernel tests, every contact-law identity, lean path, shear cell, incline stress balance, resume, bad input (minutes)"
@@ -16,7 +16,7 @@ help:
 	@echo "make plugin       rebuild the plugin only (never rebuilds YADE)"
 	@echo "make bench        our contact law against YADE's stock linear law, same packing"
 	@echo "make bench-shear  plane shear throughput (disk-steps/s), lean path and stock engines (1 and 2 threads), n = 1000 and 4000"
-	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS (pair granular and gran/hooke/history), in turn and at the same time, one core each (make bench-deps first)"
+	@echo "make bench-lammps the same cell in our YADE scene and in LAMMPS (pair granular and gran/hooke/history), in turn, one core each, n = 1000, 4000, 16 000: results/throughput_vs_lammps.csv (make bench-deps first)"
 	@echo "make bench-n      disk-steps/s against n = 250 ... 64000, every engine (results/throughput_vs_n.{csv,png})"
 	@echo "make shear        plane-shear campaign over ETA x I (N, STRAIN, TRANSIENT, SHEAR_OPTS); make -j 2 runs two at once"
 	@echo "make incline      steady incline runs at INCLINE=\"Bo:theta ...\" (H, LENGTH, KAPPA_INCLINE, DURATION, TRANSIENT_TIME)"
@@ -28,15 +28,7 @@ help:
 	@echo "make status       each run under RESULTS: finished, failed, running (by which process), or stopped where it can be continued"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
-	@echo "make bench-breakdown ns per disk-step of each engine at steady state against n (results/step_breakdown_vs_n.csv)"
 	@echo "make bench-incline the incline's step (gravity, fixed base, layer stresses): flowing-disk-steps/s, 3 repeats"
-	@echo "make bench-order  what sorting the interactions into spatial order is worth in a long run (n = 4000, aged 20 strain units)"
-	@echo "make bench-reorder what the disks' arrays in the contacts' order are worth (DiskContactLoop.reorderPeriod 1000 against 0), in one process, n = 1000 and 16 000"
-	@echo "make bench-size-ratio cost per disk-step at n = 16 000 over n = 1000, both in one process: ours and both LAMMPS styles (SIZE_RATIO)"
-	@echo "make bench-outcomes each contact's outcome stored only where a write-back may follow, against every step, in one process"
-	@echo "make bench-collider the collider's pairs on a grid against YADE's sweep and prune, in one process"
-	@echo "make bench-instructions instructions (and with LL=524288,8,64 L2 misses) per disk-step of the lean step, by callgrind: the same on a loaded host (BENCH_N=1000)"
-	@echo "make profile      time per engine of one step in a saved steady shear state (RUN=<run dir>)"
 	@echo "make stability    time step and controller gp sweeps of plane shear: where runs fail (results/stability.*)"
 	@echo "make time-to-answer time steps to mu* +- TARGET (0.005) at I = 0.05, eta = 30, fresh packing against warm start (results/time_to_answer_*.json)"
 	@echo "make accuracy-cost one setting at a time (dt, kappa, n, Verlet distance, averaging strain): error against CPU time (results/accuracy_cost*)"
@@ -83,10 +75,6 @@ bench: plugin
 clean:
 	rm -rf $(BUILD)
 
-# where the time of a step goes, per engine, in a saved steady state (RUN = a plane-shear run directory)
-RUN ?= $(SHEAR_DIR)/I0.05_eta0
-profile: plugin
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/profile_step.py $(RUN) 3000 2>/dev/null | grep -v '^TCP\|^XMLRPC\|^Welcome\|^Using\|^Running'
 
 # where the time step and the controller's gp make plane shear fail: results/stability.csv and .png
 stability: plugin
@@ -94,7 +82,7 @@ stability: plugin
 
 # accuracy against cost: the sweeps run two at a time (resumable, runs/accuracy_cost), then charts and tables
 accuracy-cost: plugin
-	$(PYTHON) bench/accuracy_cost.py runs/accuracy_cost 2
+	$(PYTHON) bench/accuracy_cost_sweep.py runs/accuracy_cost 2
 	$(PYTHON) -m analysis.accuracy_cost runs/accuracy_cost results
 
 # mu* +- TARGET at I = 0.05, eta = 30: a fresh packing against a warm start from the sweep's I = 0.1 state
@@ -126,17 +114,12 @@ bench-deps:
 $(BENCH_CELLS)/cell_n%.json: | plugin
 	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/prepare_cell.py $* 3 2>&1 | grep RESULT
 
-bench-lammps: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.json
-	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --csv results/vs_lammps.csv
-	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps --together --repeats 5 --csv results/vs_lammps_together.csv
-	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --engines yade lammps-hooke --together --repeats 5 --csv results/vs_lammps_hooke_together.csv
+bench-lammps: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n4000.json $(BENCH_CELLS)/cell_n16000.json
+	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/vs_lammps.py --n 1000 4000 16000 --repeats 5 --csv results/throughput_vs_lammps.csv
 
 # instructions per disk-step by part of the lean step, counted by valgrind's callgrind (repeatable on a loaded host);
 # LL=size,assoc,line simulates that cache as the last level (e.g. a core's L2: 524288,8,64)
 BENCH_N ?= 1000
-bench-instructions: plugin $(BENCH_CELLS)/cell_n$(BENCH_N).json
-	BENCH_CELLS=$(BENCH_CELLS) $(PYTHON) bench/step_instructions.py --n $(BENCH_N) $(if $(LL),--ll $(LL))
-
 # the incline's step: flowing-disk-steps per second from a flowing state of the campaign's incline (Bo = 50, 25 deg),
 # made once (40 time units) and kept with the cells
 INCLINE_STATE := $(BENCH_CELLS)/incline_Bo50_theta25_H30_L40/state.yade.gz
@@ -146,47 +129,10 @@ $(INCLINE_STATE): | plugin
 bench-incline: plugin $(INCLINE_STATE)
 	@for rep in 1 2 3; do OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/incline_throughput.py 2>/dev/null | grep RESULT; done
 
-# what SpatiallyOrderedCollider's sort is worth in a long run: the cell aged 20 strain units without it (made once, kept
-# with the cells), then runs from there with and without it, interleaved (results/throughput_contact_order.md)
-bench-order: plugin $(BENCH_CELLS)/cell_n4000.json
-	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/contact_order.py 4000 20 8 10000 500 2>/dev/null | grep -v '^Welcome\|^Using\|^Running'
-
-# the disks' arrays in the contacts' order against the ids' order, alternating in one process (bench/ab_reorder.py); the
-# ids as saved and shuffled (a run aged until the ids no longer follow space)
-bench-reorder: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
-	@for order in saved random; do \
-	  BENCH_DISK_ORDER=$$order OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_reorder.py 1000 8 20000 3000 2>/dev/null | grep RESULT | sed "s/^/$$order /"; \
-	  BENCH_DISK_ORDER=$$order OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_reorder.py 16000 8 2000 3000 2>/dev/null | grep RESULT | sed "s/^/$$order /"; \
-	done
-
-# each contact's outcome stored only where a write-back may follow (LeanStep.forecastWriteBacks) against every step,
-# alternating in one process (bench/ab_outcomes.py)
-bench-outcomes: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
-	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_outcomes.py 1000 40 8000 3000 2>/dev/null | grep RESULT
-	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_outcomes.py 16000 40 500 3000 2>/dev/null | grep RESULT
-
-# the collider's pairs on a grid (PeriodicGridCollider) against YADE's sweep and prune, alternating in one process
-# (bench/ab_collider.py)
-bench-collider: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
-	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_collider.py 1000 40 8000 3000 2>/dev/null | grep -E 'collider=|RESULT'
-	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/ab_collider.py 16000 40 500 3000 2>/dev/null | grep -E 'collider=|RESULT'
-
-# issue 18's size goal: the cost per disk-step at n = 16 000 over that at 1000, both sizes in one process (two YADE scenes,
-# two LAMMPS instances of each style), so that the host's other tenants weigh on both alike (bench/size_ratio*.py)
-SIZE_RATIO ?= 1000 16000 10 1000 3000
-bench-size-ratio: plugin $(BENCH_CELLS)/cell_n1000.json $(BENCH_CELLS)/cell_n16000.json
-	@OMP_NUM_THREADS=1 bin/yade -j 1 -n -x bench/size_ratio.py $(SIZE_RATIO) 2>/dev/null | grep RESULT
-	@for style in hooke granular; do \
-	  LD_LIBRARY_PATH=$(BENCH_VENV)/lib OMP_NUM_THREADS=1 $(BENCH_VENV)/bin/python bench/size_ratio_lammps.py $$style $(SIZE_RATIO) | grep RESULT; \
-	done
 
 # disk-steps per second against n (250 ... 64 000) for ours, YADE stock and both LAMMPS styles, with its figure
 bench-n: plugin
 	BENCH_VENV=$(BENCH_VENV) $(PYTHON) bench/throughput_vs_n.py --csv results/throughput_vs_n.csv
-
-# ns per disk-step of each engine at steady state against n (1000 ... 64 000), same steps at every n
-bench-breakdown: plugin
-	$(PYTHON) bench/step_breakdown_vs_n.py --n 1000 4000 16000 64000 --csv results/step_breakdown_vs_n.csv
 
 # ---- campaigns -----------------------------------------------------------------------------------
 # Each run is its output directory; its summary.json (written last, atomically) is the file target,

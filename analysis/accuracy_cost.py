@@ -1,4 +1,4 @@
-"""Accuracy against cost of plane shear, from the runs of bench/accuracy_cost.py: per point of the law and
+"""Accuracy against cost of plane shear, from the runs of bench/accuracy_cost_sweep.py: per point of the law and
 per setting, mu* and its deviation from the converged reference in units of the error bar, against the
 CPU time; the averaging strain and the transient from the base runs' time series; the Pareto front of
 error against cost. Writes OUT/accuracy_cost.{csv,md} and OUT/accuracy_cost_{settings,pareto}.png.
@@ -26,8 +26,7 @@ import numpy as np
 from common.steady import friction_from_stress, steady_window
 from common.run_io import atomic_write_csv, atomic_write_text
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
-from accuracy_cost import BASE, POINTS, SWEEPS, reference, run_dir, values  # noqa: E402  (the sweep's own definition)
+from common.accuracy_sweep import BASE, POINTS, SWEEPS, reference, run_dir, values
 
 LABELS = {'dt_fraction': 'dt / t_c', 'kappa': 'κ = k_n / P', 'n': 'disks n', 'verlet': 'Verlet distance / r_min',
           'record_strain': 'strain between records', 'strain': 'averaging strain'}

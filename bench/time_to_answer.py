@@ -16,7 +16,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
-from accuracy_cost import run  # noqa: E402  (this folder: the same way of launching a run)
+from accuracy_cost_sweep import run  # noqa: E402  (this folder: the same way of launching a run)
 from analysis.accuracy_cost import mu_from_strains, series  # noqa: E402
 from common.run_io import atomic_write_text  # noqa: E402
 POINT = {'I': 0.05, 'eta': 30, 'n': 1000, 'target_error': 0.005, 'strain': 800}
@@ -25,7 +25,7 @@ WARM_TRANSIENT = 1  # from a steady state at a neighbouring I (checked after the
 
 
 def finished(out, params):
-    """Run plane shear in `out` (accuracy_cost.run: one core, log.txt) unless done; its summary or None."""
+    """Run plane shear in `out` (accuracy_cost_sweep.run: one core, log.txt) unless done; its summary or None."""
     run(out, params)
     f = out / 'summary.json'
     return json.loads(f.read_text()) if f.exists() else None

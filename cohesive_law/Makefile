@@ -9,7 +9,7 @@ include $(YADE_BUILD)/CMakeFiles/pkg_dem.dir/flags.make
 OUT ?= ../build/plugin
 # added to YADE's flags: -O3 (YADE's is -O2) and sqrt without errno (no check and library call after each), which
 # change no result (no fast-math; FMA contraction needs an -m flag not given). 7 % fewer instructions per step
-# (bench/step_instructions.py). PLUGIN_FLAGS: more, e.g. -g for a line-by-line profile.
+# (measured by callgrind, docs/performance.md). PLUGIN_FLAGS: more, e.g. -g for a line-by-line profile.
 PLUGIN_OPT := -O3 -fno-math-errno
 PLUGIN_FLAGS ?=
 SOURCES := $(sort $(wildcard *.cpp))

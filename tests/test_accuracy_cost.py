@@ -5,7 +5,7 @@ import numpy as np
 
 import pytest
 
-from bench.accuracy_cost import reference
+from common.accuracy_sweep import reference
 
 from analysis.accuracy_cost import BASE, SWEEPS, converged, pareto, replica_factor, with_deviations
 
