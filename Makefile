@@ -154,20 +154,9 @@ MAX_STEPS ?= 30000000
 # the adaptive stop averages over at least MIN_WINDOW strain units (and 8 independent samples): common/steady.py
 MIN_WINDOW ?= 10
 SHEAR_OPTS ?=
-# the grid: the paper's at kappa = kn/P = 1e4, a coarser one at 1e5, a few points at 1e3 and 1e6, and the
-# points that test which combination of eta and kappa mu* depends on (results/campaign.md); cheap ones first
+# the campaign's points, kappa:eta:I, written once in campaign/grid.py (with why each block is there)
 grid = $(foreach k,$(1),$(foreach e,$(2),$(foreach i,$(3),$(k):$(e):$(i))))
-CAMPAIGN_POINTS := $(call grid,1e4,0 10 30,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,0 10 30,0.2 0.1 0.025) \
-  $(call grid,3e4 9e4,30,0.1 0.025) $(call grid,1e3,0 10,0.2 0.1 0.025) \
-  $(call grid,1e4,50 70,0.3 0.2 0.1 0.05 0.025 0.01) $(call grid,1e5,50 70,0.2 0.1 0.025) $(call grid,1e6,10 30,0.1) \
-  $(call grid,1.4e5,30,0.1 0.025) $(call grid,1e6,70,0.1) $(call grid,2e5,30,0.1) $(call grid,1e6,10 30 70,0.2) \
-  $(call grid,1e6,50,0.1 0.2) $(call grid,1e6,10 70 30 50,0.025) $(call grid,1e6,0,0.1 0.2 0.025) \
-  $(call grid,1e4 1e5 1e6,2 5,0.2 0.1 0.025) $(call grid,1e7,10 30 70,0.2 0.1 0.025)
-# (eta / kappa^alpha, which collapsed the first points at I = 0.1, equal to that of eta = 10, kappa = 1e4 at eta = 70
-# and 30: the points that can falsify it, results/campaign.md; then kappa = 1e6 at I = 0.2, the fall of mu* with kappa
-# at a second I; then eta = 50 at kappa = 1e6, how that fall grows with eta; then kappa = 1e6 at I = 0.025, that fall
-# near the quasi-static end; then eta = 0 at kappa = 1e6, where that fall should vanish; then issue 37: small cohesion,
-# eta = 2 and 5, and the rigid limit, kappa = 1e7)
+CAMPAIGN_POINTS := $(shell $(PYTHON) -m campaign.grid)
 # `make shear ETA="0 30" I="0.05 0.1" KAPPA=1e5` runs that grid instead (what is not given: the paper's values)
 ETA ?=
 I ?=
@@ -204,10 +193,10 @@ pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
 INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json)
 RAMP_RUNS := $(foreach r,$(RAMP_RATE),$(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))_rate$(r)_from$(RAMP_TRANSIENT)/summary.json))
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
-progress = @$(PYTHON) -m analysis.progress $(RESULTS) $(1)
+progress = @$(PYTHON) -m campaign.progress $(RESULTS) $(1)
 
 .PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect status bad-input-table
-failures = @$(PYTHON) -m analysis.progress --fail-if-failed $(RESULTS) $(1)
+failures = @$(PYTHON) -m campaign.progress --fail-if-failed $(RESULTS) $(1)
 shear: $(SHEAR_RUNS)
 	$(call failures,$(SHEAR_RUNS))
 incline: $(INCLINE_RUNS)
@@ -315,12 +304,12 @@ campaign-runs: $(call interleave,$(RAMP_RUNS) $(INCLINE_RUNS),$(SHEAR_RUNS))
 
 # what each run under RESULTS is doing now (a run holds its directory's lock while it lives)
 status:
-	@$(PYTHON) -m analysis.status $(RESULTS)
+	@$(PYTHON) -m campaign.status $(RESULTS)
 
 # finished runs of RESULTS copied into PUBLISH (summaries, coarsened gzipped series; never states) to commit
 PUBLISH ?= results/campaign
 collect:
-	$(PYTHON) -m analysis.collect $(RESULTS) $(PUBLISH)
+	$(PYTHON) -m campaign.collect $(RESULTS) $(PUBLISH)
 
 # docs/bad_inputs.md: every bad input of tests/test_bad_input.py and what it gets
 bad-input-table: plugin

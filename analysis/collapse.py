@@ -156,7 +156,7 @@ def figure(runs, out_dir, I_values=(0.025, 0.1)):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    from analysis.figures import save
+    from analysis.plotting import save
     rows = [I for I in I_values if points_at(runs, I)]
     if not rows:
         return None
@@ -193,7 +193,7 @@ def kappa_slopes_figure(runs, out_dir, I_values=(0.025, 0.1, 0.2)):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    from analysis.figures import save
+    from analysis.plotting import save
     slopes = {I: kappa_slopes(points_at(runs, I)) for I in I_values}
     slopes = {I: rows for I, rows in slopes.items() if rows}
     if not slopes:

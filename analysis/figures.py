@@ -22,19 +22,10 @@ import numpy as np  # noqa: E402
 from common.incline_profiles import bulk_mask  # noqa: E402
 from common.run_io import series_file  # noqa: E402
 from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points  # noqa: E402
+from analysis.plotting import save  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
 I_BAND = 0.25  # incline layers within +-25 % of the target I are compared with the law at that I
-
-
-def save(fig, out_dir, name):
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    for ext in ('png', 'pdf'):
-        fig.savefig(out_dir / f'{name}.{ext}', dpi=150)
-    plt.close(fig)
-    return out_dir / f'{name}.png'
 
 
 def colours(keys):
@@ -124,7 +115,7 @@ def load_incline(roots):
             continue  # not an incline run
         s['dir'] = str(s_path.parent)
         profs = {}
-        # a run's own files, or their gzipped copies in a collected results directory (analysis.collect)
+        # a run's own files, or their gzipped copies in a collected results directory (campaign.collect)
         steady_file, ramp_file = series_file(s_path.parent, 'profiles.csv'), series_file(s_path.parent, 'profiles_ramp.csv')
         if steady_file.exists():
             data = np.genfromtxt(steady_file, delimiter=',', names=True)

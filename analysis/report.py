@@ -172,14 +172,14 @@ def collapse_section(runs):
     return lines + ['']
 
 
-# the grids issue 15 asks for: the paper's at kappa = 1e4, and its subset at 1e5
-GRIDS = {1e4: ((0, 10, 30, 50, 70), (0.01, 0.025, 0.05, 0.1, 0.2, 0.3)),
-         1e5: ((10, 30, 50, 70), (0.025, 0.1, 0.2))}
-
-def grid_section(rows, failed, grids=GRIDS):
+def grid_section(rows, failed, grids=None):
     """Every point of the grids: mu* (b: banded, s: not steady), failed, or not run; so that none is dropped silently.
     rows: points_table rows; failed: the failed.json paths of runs that were not finished since (their point from the
-    params.json beside each)."""
+    params.json beside each). grids: {kappa: (etas, Is, points)}, by default the campaign's (campaign.grid.tables);
+    a cell of a kappa's table that is not one of its points is left blank."""
+    if grids is None:
+        from campaign.grid import tables
+        grids = tables()
     done = {(r['kappa'], r['eta'], r['I']): r for r in rows}
     blown = set()
     for path in failed:
@@ -189,14 +189,16 @@ def grid_section(rows, failed, grids=GRIDS):
              'μ* of every point the campaign must cover (b: banded, left out of the law; s: not steady; failed: see '
              'Failed runs; –: not run yet).', '']
     missing = []
-    for kap, (etas, Is) in grids.items():
+    for kap, (etas, Is, wanted) in grids.items():
         lines += [f'κ = {kap:g}:', '', '| η | ' + ' | '.join(f'I = {I:g}' for I in Is) + ' |', '|---|' + '---|' * len(Is)]
         for eta in etas:
             cells = []
             for I in Is:
                 key = (kap, float(eta), I)
                 r = done.get(key)
-                if r is not None:
+                if (float(eta), I) not in wanted:
+                    cells.append('')
+                elif r is not None:
                     flags = ('' if r['homogeneous'] else ' b') + ('' if r['steady'] else ' s')
                     cells.append(f"{r['mu']:.3f}{flags}")
                 elif key in blown:
@@ -206,7 +208,7 @@ def grid_section(rows, failed, grids=GRIDS):
                     missing.append(f'κ = {kap:g}, η = {eta:g}, I = {I:g}')
             lines.append(f'| {eta:g} | ' + ' | '.join(cells) + ' |')
         lines.append('')
-    total = sum(len(e) * len(i) for e, i in grids.values())
+    total = sum(len(p) for _, _, p in grids.values())
     lines.append(f'{total - len(missing)} of {total} points run' + (f'; not yet: {"; ".join(missing)}.' if missing else '.'))
     return lines + ['']
 

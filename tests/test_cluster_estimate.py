@@ -1,9 +1,9 @@
-"""The campaign's wall time on C cores, on paper (analysis.cluster_estimate): the scheduling rules."""
+"""The campaign's wall time on C cores, on paper (campaign.cluster_estimate): the scheduling rules."""
 import json
 
 import pytest
 
-from analysis.cluster_estimate import makespan, replica_time, run_costs
+from campaign.cluster_estimate import makespan, replica_time, run_costs
 
 H = 3600.0
 
@@ -40,7 +40,7 @@ def test_costs_are_read_from_a_run_directory(tmp_path):
 
 
 def test_points_not_run_are_projected_as_one_over_I_dt():
-    from analysis.cluster_estimate import projected
+    from campaign.cluster_estimate import projected
     runs = [('shear/k1e4/I0.1_eta0', 10.0, 100.0, 300.0, 6.0, (1e4, 0.0, 0.1))]  # 50 s per strain; 2 strain of transient
     [(name, setup, transient, averaging, strain, point)] = projected(runs, [(1e4, 0.0, 0.1), (1e6, 10.0, 0.01)])
     assert point == (1e6, 10.0, 0.01)

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from analysis.collect import coarsen, collect
+from campaign.collect import coarsen, collect
 from common.run_io import atomic_write_csv, read_csv
 from common.steady import friction_from_stress, steady_window
 

@@ -19,7 +19,7 @@ def test_grid_shows_each_point_as_run_banded_failed_or_not_run(tmp_path):
             {'kappa': 1e4, 'eta': 50.0, 'I': 0.05, 'mu': 1.9445, 'homogeneous': 0, 'steady': 1},
             {'kappa': 1e5, 'eta': 50.0, 'I': 0.05, 'mu': 1.0, 'homogeneous': 1, 'steady': 1}]  # another stiffness
     failed = [failed_run(tmp_path, 1e4, 50.0, 0.2)]
-    lines = grid_section(rows, failed, {1e4: ((0, 50), (0.05, 0.1, 0.2))})
+    lines = grid_section(rows, failed, {1e4: ((0, 50), (0.05, 0.1, 0.2), {(e, i) for e in (0.0, 50.0) for i in (0.05, 0.1, 0.2)})})
     assert '| 0 | – | 0.396 | – |' in lines
     assert '| 50 | 1.944 b | – | failed |' in lines
     assert lines[-2] == ('3 of 6 points run; not yet: κ = 10000, η = 0, I = 0.05; κ = 10000, η = 0, I = 0.2; '
@@ -28,21 +28,26 @@ def test_grid_shows_each_point_as_run_banded_failed_or_not_run(tmp_path):
 
 def test_a_finished_grid_says_so_and_marks_an_unsteady_point():
     rows = [{'kappa': 1e5, 'eta': 10.0, 'I': 0.025, 'mu': 0.41, 'homogeneous': 1, 'steady': 0}]
-    lines = grid_section(rows, [], {1e5: ((10,), (0.025,))})
+    lines = grid_section(rows, [], {1e5: ((10,), (0.025,), {(10.0, 0.025)})})
     assert '| 10 | 0.410 s |' in lines and lines[-2] == '1 of 1 points run.'
 
 
-def test_make_campaign_runs_every_point_of_the_report_grids():
-    """The grids the report checks and the points `make campaign` runs are kept in two places (analysis.report
-    and the Makefile): every grid point must be in the Makefile's list, or the campaign could never fill the table."""
+def test_make_campaign_runs_the_points_of_campaign_grid_in_its_order():
+    """The Makefile's points are campaign.grid's, the one place they are written, and the report's table holds each."""
     import subprocess
-    from analysis.report import GRIDS
+    from campaign.grid import points, tables
     from conftest import REPO
     out = subprocess.run(['make', '-s', '-C', str(REPO), '--eval', 'show-points: ; @echo $(CAMPAIGN_POINTS)', 'show-points'],
                          capture_output=True, text=True, check=True).stdout
-    listed = {tuple(float(x) for x in p.split(':')) for p in out.split()}
-    wanted = {(k, float(e), float(i)) for k, (etas, Is) in GRIDS.items() for e in etas for i in Is}
-    assert len(listed) > 40 and not wanted - listed, sorted(wanted - listed)
+    assert out.split() == [':'.join(p) for p in points()] and len(points()) > 40
+    in_tables = {(k, e, i) for k, (_, _, pts) in tables().items() for e, i in pts}
+    assert in_tables == {tuple(float(x) for x in p) for p in points()}
+
+
+def test_a_point_outside_a_kappas_grid_is_blank_not_missing():
+    rows = [{'kappa': 1e6, 'eta': 10.0, 'I': 0.1, 'mu': 0.45, 'homogeneous': 1, 'steady': 1}]
+    lines = grid_section(rows, [], {1e6: ((0, 10), (0.1, 0.2), {(10.0, 0.1), (0.0, 0.2)})})
+    assert '| 0 |  | – |' in lines and '| 10 | 0.450 |  |' in lines and lines[-2].startswith('1 of 2 points run')
 
 
 def test_failed_table_puts_the_overlaps_band_and_kinetic_energy_before_the_failure(tmp_path):

@@ -2,7 +2,7 @@
 the same command continues it, or new; from the files a scene leaves."""
 import json
 
-from analysis.status import status
+from campaign.status import status
 from common.run_io import run_lock_holder, take_run_lock
 
 

@@ -1,7 +1,7 @@
 """Copy finished (and failed) runs into a results directory to commit: summaries and parameters as they are, time
 series gzipped and, for plane shear, coarsened; never states.
 
-    python3 -m analysis.collect RUNS_DIR RESULTS_DIR [--every 10]
+    python3 -m campaign.collect RUNS_DIR RESULTS_DIR [--every 10]
 
 A plane-shear series is coarsened to one row per `every` records: strain, time, iter and the running
 stress integrals of the last record of the block (so the exact time averages over any span between kept

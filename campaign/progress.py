@@ -1,6 +1,6 @@
 """Progress of a campaign: runs done / total, elapsed, estimated remaining.
 
-    python3 -m analysis.progress [--fail-if-failed] RESULTS SUMMARY...   (called by make after each run, and last)
+    python3 -m campaign.progress [--fail-if-failed] RESULTS SUMMARY...   (called by make after each run, and last)
 """
 import json
 import os

@@ -1,6 +1,6 @@
 """Wall time of a campaign on C cores, on paper, from the measured cost of its finished runs.
 
-    python3 -m analysis.cluster_estimate RUNS_DIR [RUNS_DIR ...] [--cores 2 64 512] [--min-steady-strain 2]
+    python3 -m campaign.cluster_estimate RUNS_DIR [RUNS_DIR ...] [--cores 2 64 512] [--min-steady-strain 2]
                                          [--project KAPPA:ETA:I ...]   (points not yet run, projected)
 
 Each plane-shear run's CPU time splits into the set-up (packing and compression), the transient (up to

@@ -1,7 +1,7 @@
 """What each run of a results tree is doing now: finished, failed, running (and by whom), or stopped where it can
 be continued; with how far it got and its CPU so far. For a campaign spread over sessions, cores or cluster nodes.
 
-    python3 -m analysis.status RESULTS        (make status RESULTS=...)
+    python3 -m campaign.status RESULTS        (make status RESULTS=...)
 """
 import argparse
 import json
