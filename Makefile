@@ -140,6 +140,9 @@ bench-n: plugin
 # continues from its last checkpoint) and a finished run is never recomputed. A run's directory name
 # holds every setting that differs between runs, so changed inputs are new targets.
 RESULTS ?= runs/campaign
+# (refused here, before make splits it into targets: empty, the runs would go to /; a space, two targets)
+$(if $(strip $(RESULTS)),,$(error ERROR: RESULTS is empty: it must name the campaign's directory (default runs/campaign)))
+$(if $(word 2,$(RESULTS)),$(error ERROR: RESULTS = '$(RESULTS)' holds a space, which make cannot take in a path: choose one without))
 # Committed runs (summary, parameters, coarsened series; no states) that stand for finished runs of the same
 # directory under RESULTS: a missing run found there is restored, not recomputed. REUSE= recomputes all.
 REUSE ?= results/campaign
@@ -221,7 +224,7 @@ launch = $(if $(filter slurm,$(LAUNCH)),bash setup/slurm_run.sh $(@D) $(1) $(2) 
 
 # every variable that reaches a run, checked by the scenes' own rules before any run starts
 CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS MIN_WINDOW SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
-  DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS LAUNCH
+  DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS LAUNCH RESULTS
 .PHONY: check-vars
 check-vars:
 	@$(PYTHON) yade_scripts/check_campaign.py $(foreach v,$(CHECKED_VARS),'$(v)=$($(v))')

@@ -1,25 +1,34 @@
 """Run directories: atomic writes, provenance. A file that exists is complete (written then renamed)."""
 import csv
+import errno
 import fcntl
+import gzip
+import hashlib
 import io
 import json
 import os
 import subprocess
 import time
+import zlib
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 
 
 def atomic_write_bytes(path, data):
-    """Written to path.tmp, flushed to the disk, then renamed: path is the old file or the whole new one."""
+    """Written to path.tmp, flushed to the disk, then renamed: path is the old file or the whole new one. A write that
+    fails (a full disk, a file-size limit) removes path.tmp and raises OSError naming path; path is untouched."""
     path = Path(path)
     tmp = path.with_name(path.name + '.tmp')
-    with open(tmp, 'wb') as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, 'wb') as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise OSError(err.errno, err.strerror, str(path)) from err
 
 
 def atomic_write_text(path, text):
@@ -78,10 +87,13 @@ class CsvLog:
         new = rows[self.written:]
         if not new:
             return
-        with open(self.path, 'a', newline='') as f:
-            csv.writer(f).writerows(new)
-            f.flush()
-            os.fsync(f.fileno())
+        try:
+            with open(self.path, 'a', newline='') as f:
+                csv.writer(f).writerows(new)
+                f.flush()
+                os.fsync(f.fileno())
+        except OSError as err:  # a torn last line is dropped by read_csv and by the next opening
+            raise OSError(err.errno, err.strerror, str(self.path)) from err
         self.written = len(rows)
 
 
@@ -90,15 +102,74 @@ def previous_state(path):
     return path.with_name(path.name.replace('.yade.gz', '.prev.yade.gz'))
 
 
+STATE_DIGEST = 'sha256:'  # the gzip header's name field of a state this project wrote: the digest of its contents
+
+
+def state_bytes(payload):
+    """A state file's bytes: YADE's binary archive (what O.save writes inside its gzip), gzipped with the archive's
+    sha256 in the header's name field, which O.load ignores and verify_state checks."""
+    buf = io.BytesIO()
+    with gzip.GzipFile(filename=STATE_DIGEST + hashlib.sha256(payload).hexdigest(), mode='wb', fileobj=buf, mtime=0,
+                       compresslevel=6) as g:
+        g.write(payload)
+    return buf.getvalue()
+
+
+def gzip_name(raw):
+    """The name field of a gzip header ('' when it has none)."""
+    flags, at = raw[3], 10
+    if flags & 4:  # FEXTRA
+        at += 2 + int.from_bytes(raw[at:at + 2], 'little')
+    if not flags & 8:  # FNAME
+        return ''
+    end = raw.find(b'\0', at)
+    return raw[at:end].decode('latin-1') if end > 0 else ''
+
+
+def verify_state(path):
+    """None when the state file is whole, else why not: a gzip stream read to its end (its CRC and length checked)
+    and, for a state this project wrote, the digest of its contents. A state saved by O.save (older runs) has no
+    digest: its CRC is all there is to check."""
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as err:
+        return f'cannot be read ({err.strerror})'
+    if len(raw) < 18 or raw[:2] != b'\x1f\x8b':
+        return 'is not a gzip file' if raw else 'is empty'
+    try:
+        payload = gzip.decompress(raw)
+    except (OSError, EOFError, zlib.error) as err:
+        return f'is damaged ({err})'
+    name = gzip_name(raw)
+    if name and not name.startswith(STATE_DIGEST):  # YADE's own gzip writes no name; ours writes the digest there
+        return 'is damaged (its header names no digest)'
+    if name and hashlib.sha256(payload).hexdigest() != name[len(STATE_DIGEST):]:
+        return "is damaged (its contents do not match the digest written with it)"
+    return None if payload else 'holds nothing'
+
+
 def atomic_save_state(path):
-    """O.save to a temporary name, then rename: a state file that exists is complete. The state it replaces
-    is kept as previous_state(path), to fall back to if the new one is damaged later."""
+    """The scene written to a temporary name, verified (verify_state), then renamed: a state file that exists is
+    complete and checked. The state it replaces is kept as previous_state(path), to fall back to if the new one is
+    damaged later; a new state that fails to be written or verified replaces nothing and raises OSError naming path."""
     from yade import O
     path = Path(path)
     tmp = path.with_name(path.name + '.tmp.yade.gz')
-    O.save(str(tmp))
-    with open(tmp, 'rb') as f:
-        os.fsync(f.fileno())
+    blob = state_bytes(O.sceneToString())  # the archive O.save writes; written here, so that a failed write raises
+    try:
+        with open(tmp, 'wb') as f:
+            f.write(blob)
+            f.flush()
+            os.fsync(f.fileno())
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise OSError(err.errno, err.strerror, str(path)) from err
+    why = verify_state(tmp)
+    if why is None and tmp.stat().st_size != len(blob):
+        why = f'has {tmp.stat().st_size} bytes of {len(blob)}'
+    if why is not None:
+        tmp.unlink(missing_ok=True)
+        raise OSError(errno.EIO, f'the state written {why}', str(path))
     if path.exists():  # the old state gets its second name first, so that `path` names a complete state at every moment
         prev = previous_state(path)
         linked = prev.with_name(prev.name + '.tmp')
@@ -109,6 +180,19 @@ def atomic_save_state(path):
         except OSError:  # no hard links here: a moment without `path` (a resume falls back to the previous state)
             os.replace(path, prev)
     os.replace(tmp, path)
+
+
+def free_space(directory):
+    """Free space for an unprivileged writer at directory, as '12.3 MB', or '?'."""
+    try:
+        st = os.statvfs(directory)
+    except OSError:
+        return '?'
+    free = st.f_bavail * st.f_frsize
+    for unit in ('B', 'kB', 'MB', 'GB', 'TB'):
+        if free < 1000 or unit == 'TB':
+            return f'{free:.3g} {unit}'
+        free /= 1000
 
 
 RUN_LOCK = '.lock'  # held by the process running a directory, for as long as it lives

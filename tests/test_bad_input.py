@@ -52,6 +52,12 @@ SCENE_CASES = [
     (SHEAR, 'aspect=20', 'aspect = 20'),
     (SHEAR, 'engines=fast', "engines = 'fast'"),
     (SHEAR, 'start_from=/nonexistent', 'start_from'),
+    (SHEAR, 'kappa=10^4', 'not 10^4'),
+    (SHEAR, 'n=2^10', 'not 10^4'),
+    (SHEAR, 'I=abs(0.1)', 'I = '),
+    (SHEAR, 'I=0.1.2', 'I = '),
+    (SHEAR, 'min_window_strain=-1', 'min_window_strain = -1'),
+    (SHEAR, 'strain=0.005 transient_strain=0', 'too few for a mean'),
     (INCLINE, 'theta', "'theta' is not key=value"),
     (INCLINE, 'theta=90', 'theta = 90'),
     (INCLINE, 'theta=-1', 'theta = -1'),
@@ -68,6 +74,8 @@ SCENE_CASES = [
     (INCLINE, 'stress_every=0', 'stress_every = 0'),
     (INCLINE, 'stress_every=2.5', "stress_every = '2.5' is not an integer"),
     (INCLINE, 'kappa=1e8', 'kappa = '),
+    (INCLINE, 'theta=2^4', 'not 10^4'),
+    (INCLINE, 'Bo=200 kappa=100', 'kappa must be above'),
 ]
 MAKE_CASES = [
     ('ETA=0 abc', 'ETA'), ('I=0.1 -0.2', 'I = '), ('KAPPA=5', 'KAPPA'), ('N=100.5', 'N'), ('N=many', 'N'),
@@ -77,6 +85,8 @@ MAKE_CASES = [
     ('RAMP=0:21:3', 'RAMP'), ('RAMP_RATE=0', 'RAMP_RATE'), ('H=1', 'H'), ('LENGTH=-4', 'LENGTH'),
     ('DURATION=100 TRANSIENT_TIME=200', 'TRANSIENT_TIME'), ('REPLICAS=0', 'REPLICAS'), ('REPLICAS=two', 'REPLICAS'),
     ('REPLICAS=2.5', 'REPLICAS'), ('REPLICAS=2 SHEAR_OPTS=seed=3', 'REPLICAS'), ('LAUNCH=cluster', 'LAUNCH'),
+    ('KAPPA=10^4', 'not 10^4'), ('SHEAR_POINTS=1e4:ten:0.1', 'SHEAR_POINTS'), ('MIN_WINDOW=-1', 'MIN_WINDOW'),
+    ('SHEAR_OPTS=n=300', 'SHEAR_OPTS'), ('SHEAR_OPTS=out=/tmp/x', 'SHEAR_OPTS'), ('INCLINE_OPTS=theta=30', 'INCLINE_OPTS'),
 ]
 # the material's attributes (CohesiveTensileMat): ValueError at construction, naming the attribute
 MATERIAL_CASES = [('kn', -1.0), ('kn', 0.0), ('restitution', 0.0), ('restitution', 1.5), ('frictionCoeff', -0.1),

@@ -59,7 +59,7 @@ def test_servers_asked_for_listen_on_localhost_only(tmp_path):
 
 def test_yade_batch_serves_no_http_page_unless_asked(tmp_path):
     table = tmp_path / 't.table'
-    table.write_text(f"I n strain transient_strain out\n0.2 64 0.2 0.1 '{tmp_path / 'a'}'\n")
+    table.write_text(f"I n strain transient_strain out\n0.2 64 0.5 0.1 '{tmp_path / 'a'}'\n")
     proc = subprocess.run([str(REPO / 'bin' / 'yade-batch'), '-j', '1', '--log', str(tmp_path / '%.log'), str(table), str(SCENE)],
                           capture_output=True, text=True, timeout=300, cwd=tmp_path,
                           env={k: v for k, v in os.environ.items() if k != 'COHESIVE_YADE_SERVERS'})

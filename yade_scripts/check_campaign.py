@@ -4,13 +4,14 @@ STRAIN..., a malformed Bo:theta pair or REPLICAS is refused in one line, naming 
 
     python3 yade_scripts/check_campaign.py VAR=value ...      (make runs it; exit 2 on bad input)
 """
+import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent), str(Path(__file__).resolve().parent.parent)]  # the scenes, common/
 
 from incline_params import check as check_incline  # noqa: E402
-from scene_params import BadInput, number  # noqa: E402
+from scene_params import BadInput, not_a_number, number  # noqa: E402
 from shear_params import check as check_shear  # noqa: E402
 
 # variable: scene parameter it becomes (for the message)
@@ -48,6 +49,31 @@ def relabel(err, var, value):
     return BadInput(f'make: {var} = {value!r}: {str(err).split(": ", 1)[-1]}')
 
 
+def check_results(results):
+    """RESULTS names a directory the runs can be written in: not empty (the runs would go to /), no spaces (make splits
+    on them), and writable (its first existing parent, where it does not exist yet)."""
+    if results is None:
+        return
+    if not results.strip():
+        raise BadInput("make: RESULTS is empty: it must name the campaign's directory (default runs/campaign)")
+    if any(c.isspace() for c in results):
+        raise BadInput(f'make: RESULTS = {results!r} holds a space, which make cannot take in a path: choose one without')
+    path = Path(results).expanduser().resolve()
+    existing = next(p for p in [path, *path.parents] if p.exists())
+    if not existing.is_dir():
+        raise BadInput(f'make: RESULTS = {results!r}: {existing} is a file, not a directory')
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise BadInput(f'make: RESULTS = {results!r}: {existing} is not writable: choose a directory you can write in')
+
+
+def owned(opts, var, owners):
+    """*_OPTS may not set what a campaign variable or the run's own point sets (it would be two values for one
+    parameter, and the run directory's name would not say which)."""
+    for k in opts:
+        if k in owners:
+            raise BadInput(f'make: {var} sets {k}, which {owners[k]} sets: give it there, not in {var}')
+
+
 def check(env):
     replicas = env.get('REPLICAS', '1')
     r = number(replicas)
@@ -55,14 +81,17 @@ def check(env):
         raise BadInput(f'make: REPLICAS = {replicas!r} is out of range: must be an integer in [1, 64] (written as one)')
     if env.get('LAUNCH', 'local') not in ('local', 'slurm'):
         raise BadInput(f"make: LAUNCH = {env['LAUNCH']!r}: must be 'local' (this machine's cores) or 'slurm' (a job per run)")
+    check_results(env.get('RESULTS'))
     shear_opts = options(env.get('SHEAR_OPTS', ''), 'SHEAR_OPTS')
+    owned(shear_opts, 'SHEAR_OPTS', {'I': 'I', 'eta': 'ETA', 'kappa': 'KAPPA', 'out': 'RESULTS',
+                                     **{p: v for v, p in SHEAR_VARS.items()}})
     if r > 1 and 'seed' in shear_opts:
         raise BadInput('make: SHEAR_OPTS sets seed with REPLICAS > 1: the replicas take seeds 1 to REPLICAS')
     common = {p: env[v] for v, p in SHEAR_VARS.items() if v in env}
     for v in ('ETA', 'I', 'KAPPA'):
         for w in env.get(v, '').split():
             if number(w) is None:
-                raise BadInput(f'make: {v} = "{env[v]}": {w!r} is not a number')
+                raise BadInput(f'make: {v} = "{env[v]}": {w!r} is not a number{not_a_number(w)}')
     for kappa, eta, I in words(env.get('SHEAR_POINTS', ''), 'SHEAR_POINTS', 3):
         try:
             check_shear({**common, **shear_opts, 'kappa': kappa, 'eta': eta, 'I': I})
@@ -70,8 +99,13 @@ def check(env):
             name = str(err).split(': ', 1)[-1].split(' ', 1)[0]
             var = next((v for v, p in SHEAR_VARS.items() if p == name), None)
             var = var or {'kappa': 'KAPPA', 'eta': 'ETA', 'I': 'I'}.get(name, 'SHEAR_OPTS')
-            raise relabel(err, var, env.get(var, f'{kappa}:{eta}:{I}')) from None
+            if var in ('KAPPA', 'ETA', 'I') and not env.get(var, '').strip():  # the point came from SHEAR_POINTS itself
+                var = 'SHEAR_POINTS'
+            raise relabel(err, var, f'{kappa}:{eta}:{I}' if var == 'SHEAR_POINTS' else env.get(var, '')) from None
     incline_opts = options(env.get('INCLINE_OPTS', ''), 'INCLINE_OPTS')
+    owned(incline_opts, 'INCLINE_OPTS', {'theta': 'INCLINE or RAMP', 'Bo': 'INCLINE or RAMP', 'protocol': 'the target',
+                                         'out': 'RESULTS', 'ramp_rate': 'RAMP_RATE',
+                                         **{p: v for v, p in INCLINE_VARS.items() if not v.startswith('RAMP')}})
     rates = env.get('RAMP_RATE', '0.02').split() or ['']
     for var, protocol in (('INCLINE', 'steady'), ('RAMP', 'ramp')):
         for (bo, theta), rate in ((pair, r) for pair in words(env.get(var, ''), var, 2) for r in rates):

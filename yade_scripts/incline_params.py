@@ -1,5 +1,14 @@
 """Parameters of the incline scene: defaults, allowed ranges, checks before anything runs."""
-from scene_params import check_ranges
+import math
+
+from scene_params import MAX_OVERLAP, check_ranges
+
+NU_GUESS = 0.8  # the solid fraction the layer is sized for, and its base pressure (kn = kappa P_base) from
+
+
+def base_pressure(p, g=1.0):
+    """The weight per unit length of the layer at rest, NU_GUESS (4/pi) g H cos(theta) (m = 1 for d = 1)."""
+    return NU_GUESS * 4 / math.pi * g * p['H'] * math.cos(math.radians(p['theta']))
 
 # name: (default, check, allowed range as said in the error)
 PARAMETERS = {
@@ -37,6 +46,12 @@ def check(params):
     full = check_ranges(PARAMETERS, params, 'incline')
     if full['protocol'] == 'steady' and full['transient'] >= full['duration']:
         raise ValueError(f"incline: transient = {full['transient']} must be below duration = {full['duration']}")
+    # an attractive contact rests at N = 0 at the overlap 4 Nc/kn (Nc = Bo m g, kn = kappa P_base): as plane shear
+    rest = 4 * full['Bo'] / (full['kappa'] * base_pressure(full))
+    if rest >= MAX_OVERLAP:
+        raise ValueError(f"incline: kappa = {full['kappa']:g} with Bo = {full['Bo']:g}: the force-free overlap of a cohesive "
+                         f"contact, 4 Nc/kn = {rest:.3g} d, is beyond the {MAX_OVERLAP} d of nearly rigid grains; kappa must be "
+                         f"above {4 * full['Bo'] / (MAX_OVERLAP * base_pressure(full)):.3g}")
     full['seed'] = int(full['seed'])
     full['stress_every'] = int(full['stress_every'])
     return full

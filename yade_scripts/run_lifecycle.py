@@ -13,15 +13,19 @@ on one results tree, a job started twice) stops with one line instead of writing
 import json
 import os
 import pickle
+import signal
+import sys
 import time
 from pathlib import Path
 
-from common.run_io import (CsvLog, atomic_save_state, atomic_write_bytes, atomic_write_json, previous_state, provenance,
-                          take_run_lock)
+from common.run_io import (CsvLog, atomic_save_state, atomic_write_bytes, atomic_write_json, free_space, previous_state,
+                          provenance, take_run_lock, verify_state)
 from run_failure import guarded_run
 from scene_params import BadInput, refuse
 
 STATE, PROGRESS = 'state.yade.gz', 'progress.pkl'
+EXIT_CANNOT_WRITE = 4  # a full disk, a file-size limit, a read-only place: the run stopped, its checkpoints intact
+PIECE_SECONDS = 1.0  # a run's steps go in pieces of about this much wall time, between which a signal is seen
 
 
 def check_same_run(out, p, scene, may_differ, kind_key):
@@ -59,9 +63,13 @@ class RunDir:
             except BadInput as err:
                 refuse(str(err))
         self.finished = (self.out / 'summary.json').exists()
-        cost = self.out / 'cost.json'
-        self.cpu_before = json.loads(cost.read_text())['cpu_s'] if cost.exists() else 0.0  # earlier sessions
+        self.cpu_before = earlier_cpu(self.out / 'cost.json', scene)  # earlier sessions
         self.logs, self.last_state, self.progress = {}, 0.0, None
+        # SIGTERM (SLURM's time limit, scancel) and SIGINT: a checkpoint at the end of the step under way, then exit
+        self.signal, self.on_signal, self.piece = None, None, 1000
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            signal.signal(sig, self._note_signal)
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a file-size limit: the write fails (EFBIG) instead of a kill
 
     # --- a new run, or a continued one -------------------------------------------------------------------
     def has_checkpoint(self):
@@ -69,7 +77,8 @@ class RunDir:
 
     def started(self):
         """A new run: its parameters and provenance, written before anything else."""
-        atomic_write_json(self.out / 'params.json', {**self.p, 'out': str(self.out), **provenance()})
+        with self.writing():
+            atomic_write_json(self.out / 'params.json', {**self.p, 'out': str(self.out), **provenance()})
 
     def resume(self, load, reaches):
         """Load the last checkpoint that can be continued: its state loads (load(path)), its progress (the
@@ -80,6 +89,10 @@ class RunDir:
         problems = []
         for state in (self.state, previous_state(self.state)):
             if not state.exists():
+                continue
+            damaged = verify_state(state)  # before YADE reads it: a damaged archive can crash the deserialiser
+            if damaged:
+                problems.append(f'{state.name} {damaged}')
                 continue
             try:
                 load(state)
@@ -105,12 +118,52 @@ class RunDir:
 
     # --- while it runs -----------------------------------------------------------------------------------
     def run(self, steps):
-        guarded_run(self.out, steps)
+        """steps time steps, in pieces of about PIECE_SECONDS (the same trajectory: the engines keep no state of a
+        run's bounds), so that SIGTERM or SIGINT is seen within a piece: then on_signal() (the scene's checkpoint,
+        if it set one) and exit 128 + the signal."""
+        from yade import O
+        left = int(steps)
+        while left > 0:
+            n = min(left, self.piece)
+            start, first = time.monotonic(), O.iter
+            guarded_run(self.out, n)
+            if O.iter - first < n:  # an engine paused the run (a recorder's guard): the scene looks at why
+                return
+            left -= n
+            if self.signal is not None:
+                self._stop_on_signal()
+            took = time.monotonic() - start
+            if n == self.piece:
+                self.piece = max(10, min(10 ** 7, int(n * PIECE_SECONDS / max(took, 1e-3))))
+
+    def _note_signal(self, signum, frame):
+        self.signal = signum
+
+    def _stop_on_signal(self):
+        from yade import O
+        name = signal.Signals(self.signal).name
+        if self.on_signal is None:
+            where = f'stopped by {name} at step {O.iter}, before its first checkpoint: the same command starts it again'
+        else:
+            self.on_signal()
+            where = f'stopped by {name} at step {O.iter}, checkpointed: the same command continues it'
+        sys.stdout.flush()
+        print(f'{self.scene}: {self.out}: {where}', file=sys.stderr, flush=True)
+        os._exit(128 + self.signal)
+
+    def writing(self):
+        """A context in which a failed write (a full disk, a file-size limit, a read-only place) stops the run with one
+        line naming the file and the free space; the checkpoints written before are left as they are."""
+        return _StopOnWriteError(self)
 
     def checkpoint(self, series, progress=None, force_state=False):
         """series: {file name: (columns, rows so far)}, appended (each file is rewritten with what the run
         keeps at this session's first checkpoint). Every state_every seconds, or when forced: the state and
         the scene's progress, each atomically and keeping the previous pair; and the cost so far."""
+        with self.writing():
+            self._checkpoint(series, progress, force_state)
+
+    def _checkpoint(self, series, progress, force_state):
         from yade import O
         for name, (columns, rows) in series.items():
             if name not in self.logs:
@@ -134,8 +187,41 @@ class RunDir:
     def finish(self, summary):
         """cost.json, then summary.json, written last: the run is finished."""
         from yade import O
-        atomic_write_json(self.out / 'cost.json', {'cpu_s': self.cpu_total(), 'steps': O.iter})
-        atomic_write_json(self.out / 'summary.json', summary)
+        with self.writing():
+            atomic_write_json(self.out / 'cost.json', {'cpu_s': self.cpu_total(), 'steps': O.iter})
+            atomic_write_json(self.out / 'summary.json', summary)
+
+
+class _StopOnWriteError:
+    def __init__(self, run):
+        self.run = run
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, err, tb):
+        if kind is None or not issubclass(kind, OSError):
+            return False
+        run = self.run
+        where = Path(err.filename) if err.filename else run.out
+        kept = [f.name for f in (run.state, previous_state(run.state)) if f.exists()]
+        sys.stdout.flush()
+        print(f'ERROR: {run.scene}: cannot write {where}: {err.strerror or err} ({free_space(where.parent)} free there): '
+              f'the run stopped; ' + (f'its checkpoints ({", ".join(kept)}) are intact: ' if kept else '') +
+              'free some space (or lift the limit) and rerun the same command to continue', file=sys.stderr, flush=True)
+        os._exit(EXIT_CANNOT_WRITE)
+
+
+def earlier_cpu(cost, scene):
+    """CPU seconds of the earlier sessions from cost.json (0 without one); a damaged one is said and counted as 0."""
+    if not cost.exists():
+        return 0.0
+    try:
+        return float(json.loads(cost.read_text())['cpu_s'])
+    except (OSError, ValueError, KeyError, TypeError):
+        print(f'{scene}: {cost} is damaged: the CPU time of earlier sessions is not counted in this run\'s cost',
+              flush=True)
+        return 0.0
 
 
 def hold_lock(out, scene):

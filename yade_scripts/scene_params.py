@@ -1,29 +1,65 @@
 """A scene's parameters: read from the command line (key=value) or a yade-batch table line, converted to
 their types and checked against their ranges before anything is built. A bad one stops the run with one
 line that names it, its value and what is allowed (exit status 2, no traceback)."""
+import ast
 import math
+import operator
 import sys
 
 EXIT_BAD_INPUT = 2
+MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid (the run-time guard's limit)
 
 
 class BadInput(ValueError):
     """A parameter the scene refuses; its message is the whole diagnosis."""
 
 
+# the arithmetic a number may be written with (a yade-batch table's 1/50, 2*pi): numbers, + - * / ** and brackets, pi
+_OPERATORS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+              ast.Pow: operator.pow}
+_NAMES = {'pi': math.pi}
+
+
+def _arithmetic(node):
+    if isinstance(node, ast.Expression):
+        return _arithmetic(node.body)
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
+        return float(node.value)
+    if isinstance(node, ast.Name) and node.id in _NAMES:
+        return _NAMES[node.id]
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.UAdd, ast.USub)):
+        x = _arithmetic(node.operand)
+        return x if isinstance(node.op, ast.UAdd) else -x
+    if isinstance(node, ast.BinOp) and type(node.op) in _OPERATORS:
+        a, b = _arithmetic(node.left), _arithmetic(node.right)
+        if isinstance(node.op, ast.Pow) and (abs(b) > 400 or abs(a) > 1e100):
+            raise OverflowError
+        return _OPERATORS[type(node.op)](a, b)
+    raise ValueError
+
+
 def number(value):
-    """A float from a number or from arithmetic on numbers and math's names (1/50, 2*pi), else None."""
+    """A float from a number, or from arithmetic on numbers (1/50, 2*pi, 10**4), else None. Not eval: a name, a call
+    or `^` (XOR in Python, so 10^4 would be 14) is not a number."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value)
+    text = str(value).strip()
     try:
-        return float(value)
+        return float(text)
     except (TypeError, ValueError):
         pass
-    try:
-        x = eval(str(value), {'__builtins__': {}}, vars(math))  # as yade-batch reads a table's cells
-    except Exception:  # any text that is not arithmetic: SyntaxError, NameError, TypeError, ...
+    if len(text) > 200:
         return None
-    return float(x) if isinstance(x, (int, float)) and not isinstance(x, bool) else None
+    try:
+        x = _arithmetic(ast.parse(text, mode='eval'))
+    except (SyntaxError, ValueError, TypeError, ZeroDivisionError, OverflowError, RecursionError):
+        return None
+    return x if isinstance(x, float) else None
+
+
+def not_a_number(value):
+    """Why value is not a number, for the error line: `^` gets the way to write a power."""
+    return ' (write a power as 1e4 or 10**4, not 10^4)' if '^' in str(value) else ''
 
 
 def convert(scene, name, value, default, allowed):
@@ -37,7 +73,7 @@ def convert(scene, name, value, default, allowed):
         return value[1:-1] if quoted else value  # a table's 'text'
     x = number(value)
     if x is None:
-        raise BadInput(f'{scene}: {name} = {value!r} is not a number: must be {allowed}')
+        raise BadInput(f'{scene}: {name} = {value!r} is not a number{not_a_number(value)}: must be {allowed}')
     if isinstance(default, int):
         if not math.isfinite(x) or x != int(x):
             raise BadInput(f'{scene}: {name} = {value!r} is not an integer: must be {allowed}')

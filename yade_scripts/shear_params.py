@@ -2,9 +2,9 @@
 import json
 from pathlib import Path
 
-from scene_params import check_ranges
-
-MAX_OVERLAP = 0.1  # diameters: beyond it the grains are no longer nearly rigid (the run-time guard's limit)
+from common.run_io import verify_state
+from common.steady import MIN_BLOCKS
+from scene_params import MAX_OVERLAP, check_ranges
 
 
 def force_free_overlap(full):
@@ -77,6 +77,12 @@ def check(params):
     full = check_ranges(PARAMETERS, params, 'plane shear')
     if full['transient_strain'] >= full['strain']:
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
+    # the steady window must hold enough records for a mean and its block error (MSER may cut up to half of it)
+    records = (full['strain'] - full['transient_strain']) / full['record_strain']
+    if records < 2 * MIN_BLOCKS:
+        raise ValueError(f"plane shear: strain = {full['strain']:g} with transient_strain = {full['transient_strain']:g} "
+                         f"leaves {records:.3g} records of {full['record_strain']:g} strain: too few for a mean and its "
+                         f"error; strain must be at least {full['transient_strain'] + 2 * MIN_BLOCKS * full['record_strain']:g}")
     # an attractive contact rests at N = 0 at the overlap 4 Nc/kn = 4 eta d/kappa: the guard would stop the run
     if force_free_overlap(full) >= MAX_OVERLAP:
         raise ValueError(f"plane shear: kappa = {full['kappa']:g} with eta = {full['eta']:g}: the force-free overlap of a "
@@ -103,7 +109,17 @@ def check_warm_start(p):
     if not (source / 'state.yade.gz').exists() or not (source / 'params.json').exists():
         raise ValueError(f"plane shear: start_from = {p['start_from']!r} must be a plane-shear run directory with "
                          "params.json and state.yade.gz")
-    src = json.loads((source / 'params.json').read_text())
+    try:
+        src = json.loads((source / 'params.json').read_text())
+    except (OSError, ValueError):
+        raise ValueError(f"plane shear: start_from = {p['start_from']!r}: its params.json is damaged (not JSON)") from None
+    if not isinstance(src, dict) or 'I' not in src or 'eta' not in src:
+        raise ValueError(f"plane shear: start_from = {p['start_from']!r} is not a plane-shear run (its params.json has no I "
+                         "and eta): a warm start needs a plane-shear state")
+    damaged = verify_state(source / 'state.yade.gz')
+    if damaged:
+        raise ValueError(f"plane shear: start_from = {p['start_from']!r}: its state.yade.gz {damaged}: start from another "
+                         "run, or from a fresh packing (start_from='')")
     for k in WARM_START_SHARED:
         theirs = src.get(k, PARAMETERS[k][0])  # a run made before a parameter existed had its default
         if theirs != p[k]:

@@ -93,3 +93,29 @@ class ShearRecorder:
         if per_grain > MAX_KINETIC_PER_GRAIN:
             raise UnstableRun(where, f'kinetic energy per grain {per_grain:.3g} P d^2 exceeds {MAX_KINETIC_PER_GRAIN:g}',
                               'lower dt_fraction')
+
+
+# --- reading the records back, to continue a run --------------------------------------------------------------
+def read_or_empty(path):
+    from common.run_io import read_csv
+    try:
+        return read_csv(path)
+    except (OSError, ValueError, StopIteration):  # missing, unreadable, or without its header
+        return {}
+
+
+def kept_rows(series_file):
+    """The series' rows as the recorder wrote them (the step as an integer), or [] if it is not ours."""
+    data = read_or_empty(series_file)
+    if list(data) != COLUMNS:
+        return []
+    i = COLUMNS.index('iter')
+    return [[*r[:i], int(r[i]), *r[i + 1:]] for r in zip(*(data[c] for c in COLUMNS))]
+
+
+def profiles_until(profile_file, strain, layers):
+    """The saved velocity profiles up to strain, as ShearRecorder.profiles holds them."""
+    prof = read_or_empty(profile_file) or {'strain': []}
+    heights = [(j + 0.5) / layers for j in range(layers)]
+    return [(s, (heights, list(v))) for s, *v in zip(prof['strain'], *(prof.get(f'layer{j}', []) for j in range(layers)))
+            if s <= strain]
