@@ -6,7 +6,8 @@
 #   not submitted again: two jobs never write one run directory.
 # - If this script is interrupted (make killed, Ctrl-C), it cancels its job.
 # - A job that was cancelled, timed out or lost its node leaves no summary: the next make submits the run
-#   again and it continues from its last state.
+#   again and it continues from its last state. Before its time limit (and on scancel) the run gets SIGTERM and
+#   checkpoints at once, so a job at its limit loses no more than a step.
 set -uo pipefail
 run=$1 name=$2 limit=$3
 shift 3; [ "${1:-}" = -- ] && shift
@@ -24,8 +25,11 @@ if [ -n "$pending" ]; then
   wait_for "$pending"
   [ -f "$summary" ] && exit 0
 fi
+# --signal: SIGTERM to the run SLURM_SIGNAL_LEAD seconds before the time limit, so that it checkpoints and stops
+# (exec env: the batch shell becomes the run, which gets the signal itself; env takes the VAR=value words)
 job=$(sbatch --parsable --job-name="$name" --output="$log" --open-mode=append --time="$limit" \
-  --mem="${SLURM_MEM:-2G}" --cpus-per-task=1 --ntasks=1 ${SLURM_OPTS:-} --wrap="$(printf '%q ' "$@")") || exit 1
+  --signal="B:TERM@${SLURM_SIGNAL_LEAD:-120}" --mem="${SLURM_MEM:-2G}" --cpus-per-task=1 --ntasks=1 ${SLURM_OPTS:-} \
+  --wrap="exec env $(printf '%q ' "$@")") || exit 1
 job=${job%%;*}
 trap 'scancel "$job" 2>/dev/null; exit 130' INT TERM HUP
 echo "slurm: job $job ($name) submitted" >&2

@@ -58,8 +58,67 @@ def test_truncated_state_falls_back_to_the_previous_one(copy):
     (copy / 'state.yade.gz').write_bytes(data[:len(data) // 2])
     proc = shear(copy, 2)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    assert 'state.yade.gz does not load' in proc.stdout and 'continuing from state.prev.yade.gz' in proc.stdout
+    assert 'state.yade.gz is damaged' in proc.stdout and 'continuing from state.prev.yade.gz' in proc.stdout
     assert (copy / 'summary.json').exists() and continuous(copy, 2)
+
+
+def test_one_flipped_byte_in_the_state_is_found_before_yade_reads_it_and_the_previous_one_is_used(copy):
+    data = bytearray((copy / 'state.yade.gz').read_bytes())
+    data[len(data) // 2] ^= 0x01  # once a segfault inside boost's deserialiser on every resume
+    (copy / 'state.yade.gz').write_bytes(bytes(data))
+    proc = shear(copy, 2)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert 'state.yade.gz is damaged' in proc.stdout and 'continuing from state.prev.yade.gz' in proc.stdout
+    assert continuous(copy, 2)
+
+
+def test_a_torn_cost_file_is_said_and_the_run_continues(copy):
+    (copy / 'cost.json').write_text('{"cpu_s": 12')
+    proc = shear(copy, 2)
+    assert proc.returncode == 0 and 'cost.json is damaged' in proc.stdout, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert 'Traceback' not in proc.stdout + proc.stderr and continuous(copy, 2)
+
+
+def test_a_finished_run_given_a_larger_strain_goes_on_from_its_end_and_then_is_left_alone(copy):
+    assert shear(copy, 2).returncode == 0
+    longer = shear(copy, 2.5)
+    assert longer.returncode == 0 and 'continued for strain 2 -> 2.5' in longer.stdout, longer.stdout[-2000:] + longer.stderr[-2000:]
+    summary = json.loads((copy / 'summary.json').read_text())
+    assert summary['strain_reached'] == pytest.approx(2.5, abs=0.02) and continuous(copy, 2.5)
+    assert (copy / 'summary.prev.json').exists()
+    again = shear(copy, 2.5)
+    assert again.returncode == 0 and 'finished already' in again.stdout
+
+
+def test_sigterm_checkpoints_within_seconds_and_the_same_command_continues(tmp_path):
+    out = tmp_path / 'run'
+    args = [f'{k}={v}' for k, v in {**RUN, 'strain': 50, 'state_every': 1e5}.items()] + [f'out={out}']
+    proc = subprocess.Popen([str(YADE), '-n', '-x', str(SCENE), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and series_rows(out) < 150:  # past its first checkpoints, between two
+        time.sleep(0.1)
+    sent = time.time()
+    os.killpg(proc.pid, signal.SIGTERM)  # what SLURM sends at a job's time limit, and scancel
+    stdout, stderr = proc.communicate(timeout=60)
+    took = time.time() - sent
+    assert proc.returncode == 128 + signal.SIGTERM and took < 10, (proc.returncode, took, stderr[-2000:])
+    assert 'stopped by SIGTERM at step' in stderr and 'checkpointed' in stderr and 'Traceback' not in stderr
+    from common.run_io import verify_state
+    assert verify_state(out / 'state.yade.gz') is None and not (out / 'summary.json').exists()
+    stopped_at = series(out)['strain'][-1]
+    done = shear(out, round(stopped_at + 0.6, 1), state_every=1e5)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    resumed = float(done.stdout.split('continuing from strain ')[1].split()[0])
+    assert resumed >= stopped_at - 0.011  # nothing done before the signal is lost (the state is at the signal's step)
+    assert continuous(out, round(stopped_at + 0.6, 1))
+
+
+def series_rows(out):
+    try:
+        return len((out / 'timeseries.csv').read_text().splitlines()) - 1
+    except OSError:
+        return 0
 
 
 def test_both_states_damaged_stops_naming_them_and_what_to_do(copy):

@@ -39,6 +39,7 @@ def gravity(theta_deg):
 class Incline(SceneRun):
     scene, kind_key, runs_dir = 'incline', 'protocol', 'incline'
     parameters, check, may_differ, run_name = PARAMETERS, staticmethod(check), RESUME_MAY_DIFFER, staticmethod(run_name)
+    longer = {'duration': +1}
 
     def build(self):
         """The rough base (a row of fixed, contacting grains of the same size distribution, closing the period), the

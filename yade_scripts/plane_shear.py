@@ -24,7 +24,7 @@ from packing import polydisperse_radii, random_loose_packing
 from run_failure import UnstableRun, failed
 from scene_run import SceneRun, expose
 from shear_params import PARAMETERS, RESUME_MAY_DIFFER, check, run_name, softness_warning
-from shear_recorder import COLUMNS, ShearRecorder, kept_rows, profiles_until, read_or_empty
+from shear_recorder import COLUMNS, MAX_KINETIC_PER_GRAIN, ShearRecorder, kept_rows, profiles_until, read_or_empty
 from shear_summary import steady_summary
 
 P, m, d = 1.0, 1.0, 1.0
@@ -35,6 +35,9 @@ PROFILE_COLUMNS = ['strain'] + [f'layer{j}' for j in range(LAYERS)]
 class PlaneShear(SceneRun):
     scene, kind_key, runs_dir = 'plane shear', 'I', 'shear'
     parameters, check, may_differ, run_name = PARAMETERS, staticmethod(check), RESUME_MAY_DIFFER, staticmethod(run_name)
+
+    longer = {'strain': +1, 'target_error': -1, 'target_rel_error': -1, 'max_steps': +1, 'min_window_strain': +1}
+    unbounded_at_zero = ('max_steps',)  # (a target of 0 is none: the run goes to its strain, the longest)
 
     def warning(self):
         return softness_warning(self.p)
@@ -60,19 +63,29 @@ class PlaneShear(SceneRun):
         ctrl = PlaneShearController(pressure=P, gp=p['gp'] * math.sqrt(m * kn), isotropic=True, shearRate=0,
                                     label='shearCell')
         set_engines(cohesive_engines(verlet_distance=-p['verlet'], extra=[ctrl], lean=p['engines'] == 'lean'))
-        settled = 0
-        for _ in range(2000):
+        settled, wall = 0, time.time()
+        for k in range(2000):
             self.run_steps(max(1, int(0.5 * math.sqrt(m / P) / O.dt)))
-            s = ctrl.stress
+            s, kinetic = ctrl.stress, ctrl.kineticStress.trace()
+            where = f't = {O.time:.1f} of the compression'
             if not all(math.isfinite(s[k, k]) for k in (0, 1)):
-                failed(self.out, UnstableRun(f't = {O.time:.1f} of the compression', 'stress is not finite', 'lower dt_fraction'))
-            ok = abs(s[0, 0] / P - 1) < 0.01 and abs(s[1, 1] / P - 1) < 0.01 and ctrl.kineticStress.trace() < 1e-2 * P
+                failed(self.out, UnstableRun(where, 'stress is not finite', 'lower dt_fraction'))
+            # a time step too long for the contacts shows first in the grains' agitation, while the stress is still at P
+            energy = 0.5 * kinetic * O.cell.hSize[0, 0] * O.cell.hSize[1, 1] / len(O.bodies)
+            if not energy <= MAX_KINETIC_PER_GRAIN:
+                failed(self.out, UnstableRun(where, f'kinetic energy per grain {energy:.3g} P d^2 exceeds '
+                                             f'{MAX_KINETIC_PER_GRAIN:g}', 'lower dt_fraction'))
+            ok = abs(s[0, 0] / P - 1) < 0.01 and abs(s[1, 1] / P - 1) < 0.01 and kinetic < 1e-2 * P
             settled = settled + 1 if ok else 0
             if settled == 2:
                 break
+            if k % 20 == 19:
+                print(f'compressing: t = {O.time:.0f}, stress {s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P '
+                      f'({time.time() - wall:.0f} s)', flush=True)
         else:
             failed(self.out, UnstableRun(f't = {O.time:.0f} of the compression', f'the stress did not settle at P '
-                                         f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P)', 'lower dt_fraction or raise kappa'))
+                                         f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P: settled below 1e-2)',
+                                         'lower dt_fraction or raise kappa'))
         print(f'compressed: nu = {self.disk_area() / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
         self.set_cohesion(p['eta'] * P * d)
         self.start_shear(self.controller(), p['I'] * math.sqrt(P / m), added_rate=p['I'] * math.sqrt(P / m))

@@ -71,6 +71,22 @@ class RunDir:
             signal.signal(sig, self._note_signal)
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a file-size limit: the write fails (EFBIG) instead of a kill
 
+    def finished_params(self):
+        """The parameters the finished run's summary holds, or None when it cannot be read."""
+        try:
+            return json.loads((self.out / 'summary.json').read_text())['params']
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    def reopen(self):
+        """A finished run made unfinished, to go on from its end state: its summary kept as summary.prev.json."""
+        if not self.has_checkpoint():
+            refuse(f'{self.scene}: {self.out} is finished and holds no state to go on from: give another out= for a '
+                   'longer run')
+        with self.writing():
+            os.replace(self.out / 'summary.json', self.out / 'summary.prev.json')
+        self.finished = False
+
     # --- a new run, or a continued one -------------------------------------------------------------------
     def has_checkpoint(self):
         return self.state.exists() or previous_state(self.state).exists()

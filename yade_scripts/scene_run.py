@@ -53,6 +53,26 @@ class SceneRun:
     def run_name(p):
         return 'run'
 
+    # settings that make a finished run go on when the same command asks for more: +1 a larger value, -1 a smaller
+    # one (0 stands for no bound where `unbounded_at_zero` says so)
+    longer = {}
+    unbounded_at_zero = ()
+
+    def asks_more(self):
+        """What this command asks beyond the finished run's (e.g. 'strain 5 -> 8'), or '' when nothing."""
+        saved = self.run.finished_params()
+        if saved is None:
+            return ''
+        asked = []
+        for k, sign in self.longer.items():
+            old, new = saved.get(k), self.p[k]
+            if old is None or old == new:
+                continue
+            bound = (lambda v: float('inf') if v == 0 else v) if k in self.unbounded_at_zero else (lambda v: v)
+            if sign * (bound(new) - bound(old)) > 0:
+                asked.append(f'{k} {old:g} -> {new:g}')
+        return ', '.join(asked)
+
     def warning(self):
         """A line to print before the run starts (a setting known to fail late), or None."""
         return None
@@ -68,8 +88,12 @@ class SceneRun:
         self.run = RunDir(self.out, p, self.scene, kind_key=self.kind_key, may_differ=self.may_differ,
                           state_every=p[self.state_key])
         if self.run.finished:
-            print(f'{self.out}: finished already (summary.json exists)')
-            sys.exit(0)
+            more = self.asks_more()
+            if not more:
+                print(f'{self.out}: finished already (summary.json exists)')
+                sys.exit(0)
+            print(f'{self.out}: finished, continued for {more}', flush=True)
+            self.run.reopen()
         if self.run.has_checkpoint():
             self.run.resume(self.load_state, self.reaches)
             self.resumed()
