@@ -11,6 +11,7 @@ import os
 import random
 from pathlib import Path
 
+from common.collision import collision_time
 from common.run_io import atomic_write_text
 
 SPACING = 1.0  # solid fraction 0.80 on the lattice, near the steady value at I = 0.05
@@ -33,9 +34,7 @@ def lattice(n, seed=1):
 
 def time_step():
     """t_c / 50 for the two smallest disks (m* = 0.32), as the scenes take it."""
-    ln_e = math.log(RESTITUTION)
-    ratio = -ln_e / math.sqrt(math.pi ** 2 + ln_e ** 2)
-    return math.pi * math.sqrt(0.32 / KN) / math.sqrt(1 - ratio ** 2) / 50
+    return collision_time(KN, RESTITUTION, 0.32) / 50
 
 
 def cell_file(n):

@@ -8,7 +8,6 @@ Two equivalent paths (tested step by step against each other, tests/test_lean_pa
 A scene builds the flat list (cohesive_engines), installs it with set_engines and reads it back with
 scene_engines, whichever path it is on.
 """
-import math
 
 from yade import O
 
@@ -17,6 +16,8 @@ from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
                           Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PeriodicGridCollider, PlaneShearController,
                           SpatiallyOrderedCollider)
+
+from common.collision import collision_time  # noqa: F401  (the scenes take it from here)
 
 
 def contact_loop(label='contacts', lean=True, extrapolate_rate=False, sum_stress=False):
@@ -93,10 +94,3 @@ def scene_engines():
     """The scene's flat engine list (the engines of its LeanStep, if it has one)."""
     return list(O.engines[0].engines) if len(O.engines) == 1 and isinstance(O.engines[0], LeanStep) else list(O.engines)
 
-
-def collision_time(kn, restitution, reduced_mass):
-    """Duration of a binary cohesionless collision (half period of the damped oscillator)."""
-    l = math.log(restitution)
-    # zeta/(2 m*) over the undamped frequency, from zeta = 2 sqrt(m* kn)(-ln e)/sqrt(pi^2 + ln^2 e)
-    ratio = -l / math.sqrt(math.pi ** 2 + l ** 2)
-    return math.pi * math.sqrt(reduced_mass / kn) / math.sqrt(1 - ratio ** 2)
