@@ -24,6 +24,12 @@ help:
 	@echo "make law          fits mu*(I) = mu_s* + b I and nu(I) = nu_max - a I per eta: RESULTS/law.json, law.csv"
 	@echo "make figures      the paper's Fig. 2 and 3 and nu, z against I, in RESULTS/figures (PNG and PDF)"
 	@echo "make report       RESULTS/report.md: the law, how it was obtained, the figures (runs what is missing)"
+	@echo "make campaign     every run of the campaign (shear, incline, ramps), then the law, figures and report (make -j 2; hours)"
+	@echo "make campaign-runs the runs alone, incline and shear in turn (what a long background campaign runs)"
+	@echo "make check-vars   check every campaign variable (and *_OPTS) before anything runs"
+	@echo "make collect      finished runs of RESULTS copied into PUBLISH (summaries, coarsened series, no states) to commit"
+	@echo "make cluster-deps Debian's SLURM and munge (LAUNCH=slurm campaigns, setup/local_slurm.sh)"
+	@echo "make bench-deps   LAMMPS from its wheel, for make bench-lammps and bench-n"
 	@echo "make shear-table  the shear campaign as a yade-batch table"
 	@echo "make status       each run under RESULTS: finished, failed, running (by which process), or stopped where it can be continued"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
@@ -196,7 +202,7 @@ pair_dir = Bo$(word 1,$(subst :, ,$(1)))_theta$(word 2,$(subst :, ,$(1)))
 INCLINE_RUNS := $(foreach p,$(INCLINE),$(INCLINE_DIR)/steady_$(call pair_dir,$(p))_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json)
 RAMP_RUNS := $(foreach r,$(RAMP_RATE),$(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(call pair_dir,$(p))_rate$(r)_from$(RAMP_TRANSIENT)/summary.json))
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
-progress = @$(PYTHON) -m campaign.progress $(RESULTS) $(1)
+progress = @$(PYTHON) -m campaign.progress --just $@ $(RESULTS) $(1)
 
 .PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect status bad-input-table
 failures = @$(PYTHON) -m campaign.progress --fail-if-failed $(RESULTS) $(1)

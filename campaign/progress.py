@@ -1,6 +1,7 @@
 """Progress of a campaign: runs done / total, elapsed, estimated remaining.
 
-    python3 -m campaign.progress [--fail-if-failed] RESULTS SUMMARY...   (called by make after each run, and last)
+    python3 -m campaign.progress [--fail-if-failed] [--just SUMMARY] RESULTS SUMMARY...
+                                             (called by make after each run, --just that run's summary, and last)
 """
 import json
 import os
@@ -42,10 +43,33 @@ def progress_line(results, summaries, now=None, jobs=1):
     return line
 
 
+def run_line(summary):
+    """The just finished run's answer and cost, or None: 'done <dir>: mu* = 0.3957 +- 0.0026, nu = 0.7815 (10.0 strain
+    averaged, 0.01 core-h)' for plane shear, its regime and bulk mu* for the incline."""
+    try:
+        s = json.loads(Path(summary).read_text())
+    except (OSError, ValueError):
+        return None
+    cost = f"{s.get('cpu_time_total_s', 0) / 3600:.2f} core-h"
+    if 'mu_star' in s:
+        averaged = s.get('strain_reached', float('nan')) - s.get('steady_window', {}).get('from_strain', float('nan'))
+        return (f"done {Path(summary).parent}: mu* = {s['mu_star']['mean']:.4f} +- {s['mu_star']['err']:.4f}, "
+                f"nu = {s['steady']['nu']['mean']:.4f} ({averaged:.1f} strain averaged, {s.get('stop_reason', '?')}, {cost})")
+    extra = f", bulk mu* = {s['bulk_mu_star']:.4f}" if 'bulk_mu_star' in s else ''
+    return f"done {Path(summary).parent}: regime {s.get('regime', '?')}{extra} ({cost})"
+
+
 if __name__ == '__main__':
     args = sys.argv[1:]
     fail_if_failed = '--fail-if-failed' in args  # make's last word on a campaign: non-zero when a point failed
     args = [a for a in args if a != '--fail-if-failed']
+    if '--just' in args:
+        k = args.index('--just')
+        just = args[k + 1] if k + 1 < len(args) else ''
+        del args[k:k + 2]
+        line = run_line(just)
+        if line:
+            print(line, flush=True)
     if not args:
         sys.exit(__doc__)
     print(progress_line(args[0], args[1:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
