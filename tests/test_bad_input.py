@@ -52,8 +52,8 @@ SCENE_CASES = [
     (SHEAR, 'aspect=20', 'aspect = 20'),
     (SHEAR, 'engines=fast', "engines = 'fast'"),
     (SHEAR, 'start_from=/nonexistent', 'start_from'),
-    (SHEAR, 'kappa=10^4', 'not 10^4'),
-    (SHEAR, 'n=2^10', 'not 10^4'),
+    (SHEAR, 'kappa=10^4', '^ is not a power'),
+    (SHEAR, 'n=2^10', '^ is not a power'),
     (SHEAR, 'I=abs(0.1)', 'I = '),
     (SHEAR, 'I=0.1.2', 'I = '),
     (SHEAR, 'min_window_strain=-1', 'min_window_strain = -1'),
@@ -74,7 +74,7 @@ SCENE_CASES = [
     (INCLINE, 'stress_every=0', 'stress_every = 0'),
     (INCLINE, 'stress_every=2.5', "stress_every = '2.5' is not an integer"),
     (INCLINE, 'kappa=1e8', 'kappa = '),
-    (INCLINE, 'theta=2^4', 'not 10^4'),
+    (INCLINE, 'theta=2^4', '^ is not a power'),
     (INCLINE, 'Bo=200 kappa=100', 'kappa must be above'),
 ]
 MAKE_CASES = [
@@ -85,7 +85,7 @@ MAKE_CASES = [
     ('RAMP=0:21:3', 'RAMP'), ('RAMP_RATE=0', 'RAMP_RATE'), ('H=1', 'H'), ('LENGTH=-4', 'LENGTH'),
     ('DURATION=100 TRANSIENT_TIME=200', 'TRANSIENT_TIME'), ('REPLICAS=0', 'REPLICAS'), ('REPLICAS=two', 'REPLICAS'),
     ('REPLICAS=2.5', 'REPLICAS'), ('REPLICAS=2 SHEAR_OPTS=seed=3', 'REPLICAS'), ('LAUNCH=cluster', 'LAUNCH'),
-    ('KAPPA=10^4', 'not 10^4'), ('SHEAR_POINTS=1e4:ten:0.1', 'SHEAR_POINTS'), ('MIN_WINDOW=-1', 'MIN_WINDOW'),
+    ('KAPPA=10^4', '^ is not a power'), ('SHEAR_POINTS=1e4:ten:0.1', 'SHEAR_POINTS'), ('MIN_WINDOW=-1', 'MIN_WINDOW'),
     ('SHEAR_OPTS=n=300', 'SHEAR_OPTS'), ('SHEAR_OPTS=out=/tmp/x', 'SHEAR_OPTS'), ('INCLINE_OPTS=theta=30', 'INCLINE_OPTS'),
 ]
 # the material's attributes (CohesiveTensileMat): ValueError at construction, naming the attribute

@@ -59,7 +59,8 @@ def number(value):
 
 def not_a_number(value):
     """Why value is not a number, for the error line: `^` gets the way to write a power."""
-    return ' (write a power as 1e4 or 10**4, not 10^4)' if '^' in str(value) else ''
+    text = str(value).strip()
+    return f" (^ is not a power here: write {text.replace('^', '**')}, or 1e4 for 10**4)" if '^' in text else ''
 
 
 def convert(scene, name, value, default, allowed):
