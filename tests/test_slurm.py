@@ -87,6 +87,9 @@ def test_quick_through_slurm_equals_local_and_a_cancelled_job_is_redone_alone(cl
     assert proc.returncode != 0 and 'run failed' in out_first  # make -k went on with the others
     done = summaries(slurm)
     assert not any('I0.1_eta30' in str(k) for k in done)
+    # scancel sends SIGTERM: the run checkpointed at that step and said so in its job's log
+    log = next(slurm.glob('shear_*/k1e4/I0.1_eta30.log')).read_text()
+    assert 'stopped by SIGTERM at step' in log and 'checkpointed' in log, log[-2000:]
     kept = {k: p.stat().st_mtime_ns for k, p in done.items()}
 
     # the next make submits that run alone; it continues from its state
