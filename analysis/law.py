@@ -277,6 +277,11 @@ def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf, poin
                'steady_rule': f'|<sigma_yy>/P - 1| <= max({PRESSURE_TOLERANCE}, 3 err) and |drift z| <= {DRIFT_Z} '
                               '(mu*, nu) over the window the data give',
                'warnings': provenance_check(runs), 'runs': len(runs), 'I_max': I_max if np.isfinite(I_max) else None}
+        try:  # one law for every point (analysis.closed_form), what analysis.predict reads
+            from analysis.closed_form import closed_form
+            doc['closed_form'] = closed_form(points_table(runs))
+        except (ValueError, np.linalg.LinAlgError) as err:  # too few points for its 8 parameters
+            doc['closed_form'] = {'error': str(err)}
         atomic_write_text(json_path, json.dumps(doc, indent=2) + '\n')
     if csv_path:
         cols = ['mu_s', 'mu_s_err', 'b', 'b_err', 'mu_chi2_per_dof', 'mu_p_value', 'nu_max', 'nu_max_err', 'a', 'a_err',

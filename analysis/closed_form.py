@@ -1,0 +1,124 @@
+"""One closed form for mu*(I, eta, kappa) and nu(I, eta, kappa), fitted to every steady, homogeneous plane-shear
+point at once (issue 37). The cohesion enters through one effective strength
+
+    x = eta (c_inf + A (kappa / 1e4)^-beta)          (c_inf: what is left for rigid grains, kappa -> inf)
+
+    mu*(I, eta, kappa) = mu0 + b1 I + b2 I^2 + x (1 + d I) + e x^2
+    nu(I, eta, kappa)  = nu0 - a1 I - a2 I^2 - g x - g2 x^2 - h I x    (its own c_inf, A, beta)
+
+Weighted least squares on the points' errors; c_inf is bounded at 0 from below (a negative rigid-limit cohesion
+would make cohesive grains less frictional than cohesionless ones). The parameters' covariance is scaled by
+chi2/dof where that exceeds 1 (the form misses the points by more than their errors); the prediction's error adds,
+in quadrature, the model's own error: the relative rms of the leave-one-out predictions. Points held out of the fit
+(HELD_OUT: the stiffnesses between the grid's) are predicted and reported. Written into law.json ('closed_form') by
+analysis.law; analysis.predict reads it from there.
+"""
+import numpy as np
+from scipy.optimize import least_squares
+
+KAPPA_REF = 1e4
+# held out of the fit and predicted: the points at the stiffnesses between the grid's decades
+HELD_OUT_KAPPAS = (3e4, 9e4, 1.4e5, 2e5)
+
+
+def strength(eta, kappa, c_inf, A, beta):
+    return eta * (c_inf + A * (kappa / KAPPA_REF) ** (-beta))
+
+
+def mu_model(p, I, eta, kappa):
+    mu0, b1, b2, c_inf, A, beta, d, e = p
+    x = strength(eta, kappa, c_inf, A, beta)
+    return mu0 + b1 * I + b2 * I * I + x * (1 + d * I) + e * x * x
+
+
+def nu_model(p, I, eta, kappa):
+    nu0, a1, a2, c_inf, A, beta, g, g2, h = p
+    x = strength(eta, kappa, c_inf, A, beta)
+    return nu0 - a1 * I - a2 * I * I - g * x - g2 * x * x - h * I * x
+
+
+MODELS = {
+    'mu': {'f': mu_model, 'names': ['mu0', 'b1', 'b2', 'c_inf', 'A', 'beta', 'd', 'e'],
+           'start': [0.27, 1.4, -1.6, 0.001, 0.025, 0.3, 1.0, 0.6], 'lower': [-np.inf, -np.inf, -np.inf, 0, -np.inf, 0, -np.inf, -np.inf],
+           'form': 'mu0 + b1 I + b2 I^2 + x (1 + d I) + e x^2, x = eta (c_inf + A (kappa/1e4)^-beta)'},
+    'nu': {'f': nu_model, 'names': ['nu0', 'a1', 'a2', 'c_inf', 'A', 'beta', 'g', 'g2', 'h'],
+           'start': [0.78, 0.23, 0.0, 0.001, 0.024, 0.4, 0.4, -0.3, -0.1],
+           'lower': [-np.inf, -np.inf, -np.inf, 0, -np.inf, 0, -np.inf, -np.inf, -np.inf],
+           'form': 'nu0 - a1 I - a2 I^2 - g x - g2 x^2 - h I x, x = eta (c_inf + A (kappa/1e4)^-beta)'},
+}
+
+
+def _fit(model, I, eta, kappa, y, err, start=None):
+    m = MODELS[model]
+    p0 = np.clip(start if start is not None else m['start'], np.array(m['lower']) + 1e-12, np.inf)
+    res = least_squares(lambda p: (m['f'](p, I, eta, kappa) - y) / err, p0, bounds=(m['lower'], np.inf), x_scale='jac')
+    return res
+
+
+def fit(points, model):
+    """points: [{'I', 'eta', 'kappa', 'mu', 'mu_err', 'nu', 'nu_err'}] (the fitted ones); model 'mu' or 'nu'.
+    Returns {'form', 'names', 'params', 'cov', 'chi2_per_dof', 'dof', 'loo_rel_rms', 'loo_rel_max', 'points'}."""
+    I, eta, kappa = (np.array([float(p[k]) for p in points]) for k in ('I', 'eta', 'kappa'))
+    y, err = np.array([float(p[model]) for p in points]), np.array([float(p[model + '_err']) for p in points])
+    m = MODELS[model]
+    res = _fit(model, I, eta, kappa, y, err)
+    dof = len(y) - len(res.x)
+    chi2 = float(np.sum(res.fun ** 2))
+    J = res.jac
+    cov = np.linalg.pinv(J.T @ J) * max(1.0, chi2 / dof if dof > 0 else 1.0)
+    loo = []
+    for j in range(len(y)):  # leave one out, refit from the full fit's parameters, predict it
+        keep = np.arange(len(y)) != j
+        r = _fit(model, I[keep], eta[keep], kappa[keep], y[keep], err[keep], start=res.x)
+        loo.append((m['f'](r.x, I[j], eta[j], kappa[j]) - y[j]) / y[j])
+    loo = np.array(loo)
+    return {'form': m['form'], 'names': m['names'], 'params': res.x.tolist(), 'cov': cov.tolist(),
+            'chi2_per_dof': chi2 / dof if dof > 0 else float('nan'), 'dof': int(dof),
+            'loo_rel_rms': float(np.sqrt(np.mean(loo ** 2))), 'loo_rel_max': float(np.max(np.abs(loo))),
+            'points': int(len(y))}
+
+
+def evaluate(law, model, I, eta, kappa):
+    """(value, error) of the fitted closed form (law: closed_form[model] of law.json) at (I, eta, kappa): the
+    parameters' error propagated (numerical gradient) and the model's leave-one-out error, in quadrature."""
+    f = MODELS[model]['f']
+    p, cov = np.array(law['params']), np.array(law['cov'])
+    value = float(f(p, I, eta, kappa))
+    grad = np.empty(len(p))
+    for k in range(len(p)):
+        h = 1e-6 * max(1.0, abs(p[k]))
+        up, down = p.copy(), p.copy()
+        up[k] += h
+        down[k] -= h
+        grad[k] = (f(up, I, eta, kappa) - f(down, I, eta, kappa)) / (2 * h)
+    param_err = float(np.sqrt(max(grad @ cov @ grad, 0.0)))
+    return value, float(np.hypot(param_err, law['loo_rel_rms'] * abs(value)))
+
+
+def domain_of(points):
+    """The measured domain: the ranges of I, eta and kappa of the fitted points, and the softness beyond which runs
+    banded (the smallest 4 eta/kappa of a banded point) or failed."""
+    I, eta, kappa = (np.array([float(p[k]) for p in points]) for k in ('I', 'eta', 'kappa'))
+    return {'I': [float(I.min()), float(I.max())], 'eta': [float(eta.min()), float(eta.max())],
+            'kappa': [float(kappa.min()), float(kappa.max())]}
+
+
+def closed_form(rows):
+    """From points.csv rows (steady and homogeneous ones fitted; HELD_OUT_KAPPAS held out): the closed forms of mu*
+    and nu, their domain, the banding limit and the held-out predictions."""
+    usable = [r for r in rows if int(r['steady']) and int(r['homogeneous'])]
+    held = [r for r in usable if any(abs(float(r['kappa']) / k - 1) < 1e-6 for k in HELD_OUT_KAPPAS)]
+    fitted = [r for r in usable if r not in held]
+    out = {'mu': fit(fitted, 'mu'), 'nu': fit(fitted, 'nu'), 'domain': domain_of(fitted)}
+    banded = [4 * float(r['eta']) / float(r['kappa']) for r in rows if not int(r['homogeneous'])]
+    out['domain']['banded_above_4eta_over_kappa'] = min(banded) if banded else None
+    out['held_out'] = []
+    for r in held:
+        I, eta, kappa = float(r['I']), float(r['eta']), float(r['kappa'])
+        entry = {'I': I, 'eta': eta, 'kappa': kappa}
+        for q in ('mu', 'nu'):
+            v, e = evaluate(out[q], q, I, eta, kappa)
+            entry.update({q: float(r[q]), q + '_err': float(r[q + '_err']), q + '_predicted': v, q + '_predicted_err': e,
+                          q + '_z': (v - float(r[q])) / float(np.hypot(e, float(r[q + '_err'])))})
+        out['held_out'].append(entry)
+    return out

@@ -1,0 +1,89 @@
+"""The closed form of the law (analysis.closed_form) and its predictor (analysis.predict) on synthetic points drawn
+from a known law: the fit finds it back, the held-out points are predicted within their errors, the predictor
+names extrapolations and the banded region, and bad arguments get one line."""
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+from analysis.closed_form import HELD_OUT_KAPPAS, closed_form, evaluate, mu_model, nu_model
+from conftest import REPO
+
+TRUE_MU = [0.27, 1.4, -1.5, 0.002, 0.022, 0.35, 1.0, 0.7]
+TRUE_NU = [0.80, 0.25, 0.0, 0.001, 0.024, 0.4, 0.4, -0.3, -0.1]
+
+
+def synthetic_rows(rng, rel_err=0.01):
+    rows = []
+    for kappa in (1e3, 1e4, 1e5, 1e6, *HELD_OUT_KAPPAS):
+        for eta in (0, 2, 5, 10, 30, 50, 70):
+            if kappa in HELD_OUT_KAPPAS and eta != 30:
+                continue
+            for I in (0.01, 0.025, 0.05, 0.1, 0.2):
+                banded = eta > 0 and 4 * eta / kappa >= 0.02
+                mu, nu = mu_model(TRUE_MU, I, eta, kappa), nu_model(TRUE_NU, I, eta, kappa)
+                rows.append({'I': I, 'eta': eta, 'kappa': kappa, 'steady': 1, 'homogeneous': int(not banded),
+                             'mu': mu * (1 + rel_err * rng.normal()), 'mu_err': rel_err * mu,
+                             'nu': nu * (1 + 0.1 * rel_err * rng.normal()), 'nu_err': 0.1 * rel_err * nu})
+    return rows
+
+
+@pytest.fixture(scope='module')
+def law():
+    return closed_form(synthetic_rows(np.random.default_rng(3)))
+
+
+def test_the_fit_finds_a_known_law_back_within_its_errors(law):
+    mu = law['mu']
+    err = np.sqrt(np.diag(mu['cov']))
+    z = (np.array(mu['params']) - TRUE_MU) / err
+    assert np.all(np.abs(z) < 4), dict(zip(mu['names'], z.round(1)))
+    assert 0.5 < mu['chi2_per_dof'] < 1.6  # the right form: chi2/dof ~ 1 (noise 1 %, ~150 points)
+    assert mu['loo_rel_rms'] < 0.02 and law['nu']['loo_rel_rms'] < 0.003
+
+
+def test_held_out_stiffnesses_are_predicted_within_their_errors(law):
+    z = np.array([h['mu_z'] for h in law['held_out']])
+    assert len(z) >= 5 and np.sqrt(np.mean(z ** 2)) < 2 and np.all(np.abs(z) < 4), z
+
+
+def test_the_prediction_error_covers_the_true_law_between_the_points(law):
+    misses = []
+    for I, eta, kappa in [(0.07, 20, 3e5), (0.15, 40, 2e6 / 3), (0.03, 3, 5e4)]:
+        v, e = evaluate(law['mu'], 'mu', I, eta, kappa)
+        misses.append(abs(v - mu_model(TRUE_MU, I, eta, kappa)) / e)
+    assert max(misses) < 3, misses
+
+
+def predict(*args, law_path):
+    return subprocess.run(['/usr/bin/python3', '-m', 'analysis.predict', *args, f'--law={law_path}'], cwd=REPO,
+                          capture_output=True, text=True, timeout=60)
+
+
+@pytest.fixture(scope='module')
+def law_file(law, tmp_path_factory):
+    path = tmp_path_factory.mktemp('law') / 'law.json'
+    path.write_text(json.dumps({'closed_form': law}))
+    return path
+
+
+def test_predict_gives_one_json_line_and_names_extrapolation_and_the_banded_region(law_file, law):
+    out = predict('eta=20', 'kappa=3e5', 'I=0.05', '--json', law_path=law_file)
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout)
+    assert set(got) == {'mu', 'mu_err', 'nu', 'nu_err', 'domain'} and got['domain'] == 'inside the measured ranges'
+    assert got['mu'] == pytest.approx(evaluate(law['mu'], 'mu', 0.05, 20, 3e5)[0])
+    far = json.loads(predict('eta=20', 'kappa=1e8', 'I=0.05', '--json', law_path=law_file).stdout)
+    assert 'extrapolated in kappa (above 1e+06)' in far['domain']
+    soft = json.loads(predict('eta=60', 'kappa=1e4', 'I=0.05', '--json', law_path=law_file).stdout)
+    assert 'banded region' in soft['domain']
+
+
+@pytest.mark.parametrize('args, word', [(['eta=20', 'kappa=10^4', 'I=0.05'], 'kappa'), (['eta=20', 'I=0.05'], 'kappa='),
+                                        (['eta=-1', 'kappa=1e4', 'I=0.05'], 'eta'), (['eta=1', 'kappa=1e4', 'I=2'], 'I'),
+                                        (['x=1'], "'x=1'")])
+def test_bad_arguments_get_one_line_and_exit_2(law_file, args, word):
+    out = predict(*args, law_path=law_file)
+    lines = out.stderr.strip().splitlines()
+    assert out.returncode == 2 and len(lines) == 1 and lines[0].startswith('ERROR: predict:') and word in lines[0], out.stderr
