@@ -5,6 +5,7 @@ the incline results, the figures and the compute time.
 """
 import argparse
 import json
+import math
 import os
 from pathlib import Path
 
@@ -20,6 +21,7 @@ FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
            ('fig2cf_mu_of_eta', 'μ*(η) at fixed I: plane-shear law against incline layers (paper, Fig. 2c–f)'),
            ('fig3_incline', 'velocity and I profiles down the incline (paper, Fig. 3)'),
+           ('incline_predicted', 'the incline predicted from the law: v(y) and I(y), DEM against the law, per Bo_g'),
            ('nu_z_of_I', 'solid fraction and coordination number against I'),
            ('collapse_mu_nu', 'μ* and ν against η, the attraction range 4 Nc/kn, the adhesion energy 8 Nc²/(3 kn) and η/κ^α with the best α, per κ'),
            ('kappa_slopes', 'd ln μ*/d ln κ against η, per pair of stiffnesses and I (one power η/κ^α would put them on one curve)')]
@@ -335,6 +337,56 @@ def incline_against_law_lines(runs, incline, I_max, kappa=1e4):
     return lines
 
 
+def closed_form_section(law_path):
+    """The law as one closed form, read from law.json (analysis.closed_form): the form, its parameters, the fit's
+    quality and the held-out predictions."""
+    try:
+        form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
+    except (OSError, ValueError):
+        return []
+    if 'mu' not in form:
+        return []
+    lines = ['## The law, as one closed form (analysis.closed_form; `python3 -m analysis.predict eta= kappa= I=`)', '']
+    for q, name in (('mu', 'μ*'), ('nu', 'ν')):
+        f = form[q]
+        err = [math.sqrt(max(f['cov'][k][k], 0)) for k in range(len(f['params']))]
+        params = ', '.join(f'{n} = {v:.4g} ± {e:.2g}' for n, v, e in zip(f['names'], f['params'], err))
+        lines += [f"- {name} = {f['form']}: {params}; {f['points']} points, χ²/dof = {f['chi2_per_dof']:.1f}, "
+                  f"leave-one-out error {100 * f['loo_rel_rms']:.1f} % rms ({100 * f['loo_rel_max']:.1f} % at most)."]
+    d = form['domain']
+    lines += [f"- Measured domain: I in [{d['I'][0]:g}, {d['I'][1]:g}], η in [{d['eta'][0]:g}, {d['eta'][1]:g}], κ in "
+              f"[{d['kappa'][0]:g}, {d['kappa'][1]:g}]; runs banded at 4η/κ ≥ {d['banded_above_4eta_over_kappa']}.", '']
+    if form.get('held_out'):
+        lines += ['Held out of the fit and predicted:', '', '| κ | η | I | μ* measured | μ* predicted | z | ν measured | ν predicted | z |',
+                  '|---|---|---|---|---|---|---|---|---|']
+        lines += [f"| {h['kappa']:g} | {h['eta']:g} | {h['I']:g} | {h['mu']:.4f} ± {h['mu_err']:.4f} | {h['mu_predicted']:.4f} ± "
+                  f"{h['mu_predicted_err']:.4f} | {h['mu_z']:+.1f} | {h['nu']:.4f} | {h['nu_predicted']:.4f} ± {h['nu_predicted_err']:.4f} | "
+                  f"{h['nu_z']:+.1f} |" for h in form['held_out']]
+        lines.append('')
+    return lines
+
+
+def incline_prediction_section(path):
+    """The incline predicted from the law alone, read from incline_prediction.json (analysis.incline_prediction)."""
+    try:
+        doc = json.loads(Path(path).read_text())
+    except (OSError, ValueError):
+        return []
+    lines = ['## The incline predicted from the law (analysis.incline_prediction)', '', doc['method'], '',
+             '| Bo_g | θ | surface v: DEM / law | flow rate: DEM / law | plug (d): DEM / law | I: rms deviation | '
+             'DEM off the local law within (d): base / top of the flow |', '|---|---|---|---|---|---|---|']
+    for r in sorted(doc['steady'], key=lambda r: r['Bo']):
+        b = r['boundary_reach_d']
+        lines.append(f"| {r['Bo']:g} | {r['theta']:g}° | {r['surface_velocity']['dem']:.2f} / {r['surface_velocity']['predicted']:.2f} | "
+                     f"{r['flow_rate']['dem']:.1f} / {r['flow_rate']['predicted']:.1f} | {r['plug_thickness']['dem']} / "
+                     f"{r['plug_thickness']['predicted']:.1f} | {100 * r['I_rel_rms']:.0f} % | {b['base']} / {b['top']} |")
+    if doc.get('stopping_angles'):
+        lines += ['', '| Bo_g | ramp rate (°/t) | θ_stop DEM | θ_stop law |', '|---|---|---|---|']
+        lines += [f"| {q['Bo']:g} | {q['ramp_rate']:g} | {q['dem'] if q['dem'] is None else format(q['dem'], '.2f')} | "
+                  f"{q['predicted']:.2f} |" for q in sorted(doc['stopping_angles'], key=lambda q: (q['Bo'], q['ramp_rate']))]
+    return lines + ['']
+
+
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
@@ -349,7 +401,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
              f'{incline_cpu / 3600:.2f} for {len(incline)} incline runs (details under Cost).', '']
     roots = [shear_dir, *incline_dirs]
     grid_lines = grid_section(points_table(runs), failed_markers([shear_dir])) if runs else []
-    lines += (shear_lines + [''] + grid_lines + collapse_section(runs) + incline_lines + [''] + failed_section(roots)
+    lines += (closed_form_section(Path(results) / 'law.json') + shear_lines + [''] + grid_lines + collapse_section(runs)
+              + incline_lines + [''] + incline_prediction_section(Path(results) / 'incline_prediction.json') + failed_section(roots)
               + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
     for name, caption in FIGURES:
         if (fig_dir / f'{name}.png').exists():
