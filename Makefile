@@ -31,6 +31,7 @@ help:
 	@echo "make cluster-deps Debian's SLURM and munge (LAUNCH=slurm campaigns, setup/local_slurm.sh)"
 	@echo "make bench-deps   LAMMPS from its wheel, for make bench-lammps and bench-n"
 	@echo "make shear-table  the shear campaign as a yade-batch table"
+	@echo "make snapshots    RUN=<run dir> [OUT=dir FRAMES=K]: its state's picture (disks, contact network), VTK for ParaView, space-time map, movie"
 	@echo "make status       each run under RESULTS: finished, failed, running (by which process), or stopped where it can be continued"
 	@echo "make quick        all of the above, small and short (minutes), in runs/quick"
 	@echo "                  defaults: RESULTS=$(RESULTS) ETA=\"$(ETA)\" I=\"$(I)\" N=$(N) STRAIN=$(STRAIN) TRANSIENT=$(TRANSIENT)"
@@ -298,6 +299,7 @@ $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
 	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX)
 	$(PYTHON) -m analysis.collapse $(SHEAR_DIR) --out $(RESULTS)/collapse.json --figure $(@D)
 	$(PYTHON) -m analysis.incline_prediction --law $(RESULTS)/law.json --incline $(INCLINE_DIR) --out $(RESULTS)/incline_prediction.json --figure $(@D)
+	$(PYTHON) -m analysis.snapshots bands $(SHEAR_DIR) $(@D)
 	touch $@
 
 $(RESULTS)/report.md: $(RESULTS)/figures/.done
@@ -321,6 +323,20 @@ status:
 PUBLISH ?= results/campaign
 collect:
 	$(PYTHON) -m campaign.collect $(RESULTS) $(PUBLISH)
+
+# pictures of one run: its last state (disks, contact network; VTK files for ParaView), its space-time map of the local
+# shear rate and, with FRAMES=K, a movie of K frames every EVERY steps from its state: in OUT (default RUN/pictures)
+RUN ?=
+OUT ?= $(RUN)/pictures
+FRAMES ?= 0
+EVERY ?= 200
+.PHONY: snapshots
+snapshots: plugin
+	@[ -n "$(RUN)" ] && [ -d "$(RUN)" ] || { echo "ERROR: make snapshots: RUN = '$(RUN)' must be a run directory (RUN=runs/...)"; exit 2; }
+	OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/export_state.py $(RUN) $(OUT) frames=$(FRAMES) every=$(EVERY) 2>&1 | grep -E 'RESULT|ERROR'
+	$(PYTHON) -m analysis.snapshots state $(OUT) $(OUT)/state.png
+	$(PYTHON) -m analysis.snapshots spacetime $(RUN) $(OUT)/spacetime.png
+	@if [ "$(FRAMES)" != 0 ]; then $(PYTHON) -m analysis.snapshots movie $(OUT) $(OUT)/movie.mp4; fi
 
 # docs/bad_inputs.md: every bad input of tests/test_bad_input.py and what it gets
 bad-input-table: plugin

@@ -22,6 +22,8 @@ FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a
            ('fig2cf_mu_of_eta', 'μ*(η) at fixed I: plane-shear law against incline layers (paper, Fig. 2c–f)'),
            ('fig3_incline', 'velocity and I profiles down the incline (paper, Fig. 3)'),
            ('incline_predicted', 'the incline predicted from the law: v(y) and I(y), DEM against the law, per Bo_g'),
+           ('spacetime_banded', 'the most banded run: local shear rate across the height against strain (a band, wandering)'),
+           ('spacetime_homogeneous', 'a homogeneous run at the same stiffness, the same map'),
            ('nu_z_of_I', 'solid fraction and coordination number against I'),
            ('collapse_mu_nu', 'μ* and ν against η, the attraction range 4 Nc/kn, the adhesion energy 8 Nc²/(3 kn) and η/κ^α with the best α, per κ'),
            ('kappa_slopes', 'd ln μ*/d ln κ against η, per pair of stiffnesses and I (one power η/κ^α would put them on one curve)')]

@@ -9,6 +9,8 @@ pkgs=(
   libboost-program-options-dev libboost-chrono-dev libboost-timer-dev libboost-log-dev libboost-atomic-dev
   libeigen3-dev libloki-dev libbz2-dev zlib1g-dev
   python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest python3-pytest-xdist python3-pexpect
+  # pictures of the flow: ParaView files read back in the tests, movies (analysis/snapshots.py)
+  python3-vtk9 ffmpeg
   # YADE's cmake checks that these import, though our build does not use them
   python3-pygraphviz python3-xlib python3-sphinx python3-tk python3-ipython python3-mpmath python3-future
 )
