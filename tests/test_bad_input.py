@@ -58,6 +58,7 @@ SCENE_CASES = [
     (SHEAR, 'I=0.1.2', 'I = '),
     (SHEAR, 'min_window_strain=-1', 'min_window_strain = -1'),
     (SHEAR, 'strain=0.005 transient_strain=0', 'too few for a mean'),
+    (SHEAR, 'n=16 aspect=0.1', 'aspect = 0.1'),
     (INCLINE, 'theta', "'theta' is not key=value"),
     (INCLINE, 'theta=90', 'theta = 90'),
     (INCLINE, 'theta=-1', 'theta = -1'),
@@ -201,3 +202,20 @@ def test_a_run_as_soft_as_those_that_failed_is_warned_before_it_starts():
     line = softness_warning({'eta': 70.0, 'kappa': 1e4})
     assert line.startswith('WARNING: plane shear: 4 eta/kappa = 0.028 d') and 'kappa >= 2.33e+04' in line
     assert softness_warning({'eta': 30.0, 'kappa': 1e4}) is None
+
+
+@pytest.mark.parametrize('where', ['a_file', 'a_file/below', 'read_only/run'])
+def test_an_out_that_cannot_be_a_run_directory_is_refused_in_one_line(tmp_path, where):
+    (tmp_path / 'a_file').write_text('not a directory')
+    if where.startswith('read_only'):
+        (tmp_path / 'read_only').mkdir()
+        if subprocess.run(['mount', '-t', 'tmpfs', '-o', 'size=64k,ro', 'tmpfs', str(tmp_path / 'read_only')],
+                          capture_output=True).returncode:
+            pytest.skip('cannot mount a read-only tmpfs here (needs root)')
+    try:
+        proc = subprocess.run([str(YADE), '-n', '-x', str(SHEAR), 'n=100', f'out={tmp_path / where}'], capture_output=True,
+                              text=True, timeout=120)
+    finally:
+        subprocess.run(['umount', '-l', str(tmp_path / 'read_only')], capture_output=True)
+    assert proc.returncode == 2 and 'Traceback' not in proc.stdout + proc.stderr
+    assert 'cannot make or write the run directory' in one_line(proc), proc.stderr[-1000:]

@@ -54,8 +54,13 @@ def previous_progress(path):
 class RunDir:
     def __init__(self, out, p, scene, kind_key, may_differ, state_every=60.0):
         self.out, self.p, self.scene, self.state_every = Path(out), p, scene, state_every
-        self.out.mkdir(parents=True, exist_ok=True)
-        self.lock = hold_lock(self.out, scene)
+        try:  # a file there, a file above it, no permission, a read-only place: one line, before anything runs
+            self.out.mkdir(parents=True, exist_ok=True)
+            self.lock = hold_lock(self.out, scene)
+        except OSError as err:
+            where = f' ({err.filename})' if err.filename and str(err.filename) != str(self.out) else ''
+            refuse(f'{scene}: out = {self.out}: cannot make or write the run directory: {err.strerror or err}{where}: '
+                   'give a directory you can write in')
         self.state, self.progress_file = self.out / STATE, self.out / PROGRESS
         if (self.out / 'params.json').exists() or self.state.exists():  # another run's directory?
             try:

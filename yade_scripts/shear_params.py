@@ -1,10 +1,13 @@
 """Parameters of the plane shear scene: defaults (the paper's), allowed ranges, checks before anything runs."""
 import json
+import math
 from pathlib import Path
 
 from common.run_io import verify_state
 from common.steady import MIN_BLOCKS
 from scene_params import MAX_OVERLAP, check_ranges
+
+MIN_CELL_SIDE = 3.0  # d: a periodic cell's side must exceed twice a disk's box (YADE's collider)
 
 
 def force_free_overlap(full):
@@ -77,6 +80,12 @@ def check(params):
     full = check_ranges(PARAMETERS, params, 'plane shear')
     if full['transient_strain'] >= full['strain']:
         raise ValueError(f"plane shear: transient_strain = {full['transient_strain']} must be below strain = {full['strain']}")
+    # YADE's collider refuses a body larger than half the cell: the cell's short side, at its densest, must exceed ~3 d
+    short = math.sqrt(full['n'] * math.pi / 4 * (1 + 0.2 ** 2 / 3) / 0.85 * min(full['aspect'], 1 / full['aspect']))
+    if short < MIN_CELL_SIDE:
+        raise ValueError(f"plane shear: n = {full['n']} with aspect = {full['aspect']:g}: the cell's short side would be "
+                         f"{short:.2g} d once compressed, below the {MIN_CELL_SIDE:g} d a periodic cell needs (twice a disk's "
+                         f"box): raise n (to {math.ceil(full['n'] * (MIN_CELL_SIDE / short) ** 2)}) or bring aspect nearer 1")
     # the steady window must hold enough records for a mean and its block error (MSER may cut up to half of it)
     records = (full['strain'] - full['transient_strain']) / full['record_strain']
     if records < 2 * MIN_BLOCKS:
