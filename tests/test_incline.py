@@ -109,3 +109,13 @@ def test_rising_ramp_runs_until_the_flow_accelerates_and_reports_the_angle(tmp_p
     assert summary['regime'] == 'accelerating' and 22 < summary['accelerating_angle'] < 40
     assert min(w['bulk_unsteadiness'] for w in windows[-2:]) > 0.05 and windows[-1]['theta_to'] > windows[0]['theta_from']
     assert windows[0]['bulk_unsteadiness'] < 0.05  # it started from a flow that was not accelerating
+
+
+def test_a_layer_too_thin_for_the_bagnold_fit_still_finishes_and_says_there_is_no_fit(tmp_path):
+    """H = 4: the fit of v(y) has too few bulk layers; the run once crashed in curve_fit after its whole duration,
+    and every rerun resumed and crashed again."""
+    out = tmp_path / 'thin'
+    proc = subprocess.run([str(YADE), '-n', '-x', str(SCENE), 'H=4', 'L=10', 'duration=40', 'transient=20', 'theta=21',
+                           'Bo=0', 'kappa=1e3', 'state_every=0', f'out={out}'], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0 and 'Traceback' not in proc.stdout + proc.stderr, proc.stderr[-2000:]
+    assert json.loads((out / 'summary.json').read_text())['bagnold_exponent'] is None
