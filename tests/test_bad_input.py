@@ -178,8 +178,9 @@ def test_a_batch_table_with_a_bad_cell_fails_that_job_with_one_line(tmp_path):
                            str(SHEAR)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
     log = next(tmp_path.glob('*.log')).read_text()
     assert log.count("ERROR: plane shear: I = 'abc' is not a number") == 1 and 'Traceback' not in log
-    # yade-batch itself exits 0 when a job fails; it reports the job FAILED
+    # YADE's yade-batch exits 0 when a job fails; ours exits 1 and says how many failed
     assert 'FAILED' in proc.stdout and not (tmp_path / 'a').exists()
+    assert proc.returncode == 1 and '1 job(s) failed' in proc.stderr, (proc.returncode, proc.stderr[-1000:])
 
 
 
