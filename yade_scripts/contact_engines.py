@@ -12,7 +12,8 @@ scene_engines, whichever path it is on.
 from yade import O
 
 from yade.minieigenHP import Vector3
-from yade.wrapper import (Bo1_Sphere_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Sphere_Sphere_ScGeom,
+from yade.wrapper import (Bo1_Box_Aabb, Bo1_Facet_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, DiskContactLoop, DiskNewtonIntegrator, ForceResetter, Ig2_Box_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom,
+                          Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys, LeanStep,
                           Law2_ScGeom_CohesiveTensilePhys_Basic, NewtonIntegrator, PeriodicGridCollider, PlaneShearController,
                           SpatiallyOrderedCollider)
@@ -54,6 +55,21 @@ def cohesive_engines(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), lean=Tru
             contact_loop(lean=lean, extrapolate_rate=extrapolate_rate, sum_stress=has_shear_controller(extra)),
             *extra,
             newton(damping=0, gravity=Vector3(*gravity), label='newton')]
+
+
+def cohesive_engines_3d(gravity=(0, 0, 0), verlet_distance=-0.1, extra=(), damping=0.0):
+    """YADE's stock engines for a 3D scene of spheres with boxes, facets and walls (all of CohesiveTensileMat): the
+    contact law between a sphere and anything it touches. (cohesive_engines is for 2D disks: its lean path refuses
+    a body out of the plane, and its stock path knows spheres only, so a sphere would pass through a wall.)"""
+    return [ForceResetter(),
+            InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb(), Bo1_Facet_Aabb(), Bo1_Wall_Aabb()],
+                                  verletDist=verlet_distance, label='collider'),
+            InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom(),
+                             Ig2_Wall_Sphere_ScGeom()],
+                            [Ip2_CohesiveTensileMat_CohesiveTensileMat_CohesiveTensilePhys()],
+                            [Law2_ScGeom_CohesiveTensilePhys_Basic()], label='contacts'),
+            *extra,
+            NewtonIntegrator(damping=damping, gravity=Vector3(*gravity), label='newton')]
 
 
 def has_shear_controller(engines):
