@@ -303,7 +303,8 @@ $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
 	touch $@
 
 $(RESULTS)/report.md: $(RESULTS)/figures/.done
-	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@ --I-max $(LAW_I_MAX)
+	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@ --I-max $(LAW_I_MAX) \
+	  --grid "$(SHEAR_POINTS)"
 
 law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done

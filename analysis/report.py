@@ -389,7 +389,7 @@ def incline_prediction_section(path):
     return lines + ['']
 
 
-def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
+def report(results, shear_dir, incline_dirs, out, I_max=float('inf'), wanted=None):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
     shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
@@ -402,7 +402,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf')):
              f'Compute: {shear_wall / 3600:.2f} core-hours (CPU, every session) for {len(runs)} plane-shear runs, '
              f'{incline_cpu / 3600:.2f} for {len(incline)} incline runs (details under Cost).', '']
     roots = [shear_dir, *incline_dirs]
-    grid_lines = grid_section(points_table(runs), failed_markers([shear_dir])) if runs else []
+    from campaign.grid import tables
+    grid_lines = grid_section(points_table(runs), failed_markers([shear_dir]), tables(wanted)) if runs else []
     lines += (closed_form_section(Path(results) / 'law.json') + shear_lines + [''] + grid_lines + collapse_section(runs)
               + incline_lines + [''] + incline_prediction_section(Path(results) / 'incline_prediction.json') + failed_section(roots)
               + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
@@ -421,8 +422,10 @@ def main(argv=None):
     ap.add_argument('--incline', nargs='*', default=[])
     ap.add_argument('--out', required=True)
     ap.add_argument('--I-max', type=float, default=float('inf'), dest='I_max')
+    ap.add_argument('--grid', help='the points asked for, as kappa:eta:I words (default: campaign.grid\'s)')
     args = ap.parse_args(argv)
-    print(report(args.results, args.shear, args.incline, args.out, args.I_max))
+    wanted = [tuple(w.split(':')) for w in args.grid.split()] if args.grid else None
+    print(report(args.results, args.shear, args.incline, args.out, args.I_max, wanted))
 
 
 if __name__ == '__main__':

@@ -40,10 +40,11 @@ def points():
     return out
 
 
-def tables():
-    """{kappa: (etas, Is, points)} as floats, kappas, etas and Is sorted: the report's table per kappa."""
+def tables(wanted=None):
+    """{kappa: (etas, Is, points)} as floats, kappas, etas and Is sorted: the report's table per kappa, of the
+    campaign's points or of those wanted ([(kappa, eta, I)], e.g. make's SHEAR_POINTS)."""
     out = {}
-    for k, e, i in points():
+    for k, e, i in (points() if wanted is None else wanted):
         etas, Is, pts = out.setdefault(float(k), (set(), set(), set()))
         etas.add(float(e)), Is.add(float(i)), pts.add((float(e), float(i)))
     return {k: (sorted(etas), sorted(Is), pts) for k, (etas, Is, pts) in sorted(out.items())}

@@ -15,8 +15,27 @@ log=$run.log
 summary=$run/summary.json
 mkdir -p "$run"
 
+# seconds between two looks at the queue: SLURM_POLL, else about one call a second for the whole make (-j N: N runs
+# poll at once), at least 5 s
+jobs=$(printf '%s' "${MAKEFLAGS:-}" | grep -oE '(^| )-j *[0-9]+|--jobs=[0-9]+' | grep -oE '[0-9]+' | head -n 1)
+poll=${SLURM_POLL:-$(( ${jobs:-1} > 5 ? ${jobs:-1} : 5 ))}
+
+in_queue() {  # job id: 0 while pending or running. A failing squeue (the controller busy or restarting) is asked
+  local out tries state  # again, then scontrol, before the job is called gone: a job still running is never given up
+  for tries in 1 2 3 4 5; do
+    if out=$(squeue -h -j "$1" -o %i 2>&1); then [ -n "$out" ]; return; fi
+    case $out in *"Invalid job id"*) return 1 ;; esac  # known to the controller as gone (purged after it ended)
+    sleep "$poll"
+  done
+  state=$(scontrol show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+  case $state in PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED|REQUEUED|RESIZING) return 0 ;; esac
+  [ -n "$state" ] && return 1
+  echo "slurm: squeue and scontrol cannot tell about job $1 (the controller may be down): still waiting" >&2
+  return 0
+}
+
 wait_for() {  # job id: until it leaves the queue
-  while [ -n "$(squeue -h -j "$1" -o %i 2>/dev/null)" ]; do sleep "${SLURM_POLL:-5}"; done
+  while in_queue "$1"; do sleep "$poll"; done
 }
 
 pending=$(squeue -h --me -n "$name" -o %i 2>/dev/null | head -n 1)

@@ -81,6 +81,12 @@ def check(env):
         raise BadInput(f'make: REPLICAS = {replicas!r} is out of range: must be an integer in [1, 64] (written as one)')
     if env.get('LAUNCH', 'local') not in ('local', 'slurm'):
         raise BadInput(f"make: LAUNCH = {env['LAUNCH']!r}: must be 'local' (this machine's cores) or 'slurm' (a job per run)")
+    if env.get('LAUNCH') == 'slurm':
+        import shutil
+        missing = [c for c in ('sbatch', 'squeue', 'scontrol', 'scancel') if shutil.which(c) is None]
+        if missing:
+            raise BadInput(f"make: LAUNCH = 'slurm' but {', '.join(missing)} is not on this machine's PATH: run make on a "
+                           "login node of the cluster (or make cluster-deps for a local one)")
     check_results(env.get('RESULTS'))
     shear_opts = options(env.get('SHEAR_OPTS', ''), 'SHEAR_OPTS')
     owned(shear_opts, 'SHEAR_OPTS', {'I': 'I', 'eta': 'ETA', 'kappa': 'KAPPA', 'out': 'RESULTS',

@@ -57,7 +57,7 @@ PARAMETERS = {
     'verlet': (0.1, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (collider sweep distance, in units of the smallest radius)'),
     'seed': (1, lambda v: v == int(v) and v >= 0, 'an integer >= 0'),
     'strain': (10.0, lambda v: 0 < v <= 1e4, 'in (0, 1e4]'),
-    'transient_strain': (2.0, lambda v: v >= 0, '>= 0 (the least strain discarded; the data may ask for more)'),
+    'transient_strain': (1.0, lambda v: v >= 0, '>= 0 (the least strain discarded; the data may ask for more)'),  # = make's TRANSIENT
     'target_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_error; 0 = run to strain)'),
     'target_rel_error': (0.0, lambda v: 0 <= v < 1, 'in [0, 1) (stop once mu* is known to +-target_rel_error |mu*|, '
                          'or to target_error if larger; 0 = not relative)'),
