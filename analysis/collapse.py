@@ -80,16 +80,32 @@ def slope(pts, f):
     return float(np.polyfit(x, v, 1, w=1 / e)[0]) if len(pts) >= 2 and np.ptp(x) > 0 else 0.0
 
 
+LOCAL_WINDOW = np.log(3.0)  # local_slope: the points within a factor 3 of the pair's candidate value
+
+
+def local_slope(pts, f, centre, exclude=()):
+    """d mu* / d ln(candidate) near the candidate value `centre`: the weighted line through the points (other than
+    `exclude`) within LOCAL_WINDOW of it in ln(candidate), or the mean slope of all the points where fewer than two
+    distinct values lie there. The curve is not straight in ln(candidate): near 4 eta/kappa ~ 3e-3 its local slope
+    is 2-3 times the mean one, which a pair's correction must follow (issue 37)."""
+    near = [p for p in pts if p not in exclude and abs(np.log(f(p[0], p[1]) / centre)) <= LOCAL_WINDOW]
+    x = np.log([f(p[0], p[1]) for p in near]) if near else np.array([])
+    if len(near) < 2 or np.ptp(x) == 0:
+        return slope(pts, f)
+    return float(np.polyfit(x, [p[2] for p in near], 1, w=[1 / p[3] for p in near])[0])
+
+
 def pairs(pts, f):
     """Pairs of points whose candidate values f(eta, kappa) agree within SAME and whose eta differ by ETA_FACTOR or
     more: [(point a, point b, candidate a, candidate b, z)], z the difference of their mu* in units of the combined
-    error, less what the candidate's own difference accounts for along the points' mean slope (slope above)."""
-    s = slope(pts, f)
+    error, less what the candidate's own difference accounts for along the local slope of the other points there
+    (local_slope)."""
     out = []
     for i, a in enumerate(pts):
         for b in pts[i + 1:]:
             ca, cb = f(a[0], a[1]), f(b[0], b[1])
             if abs(ca / cb - 1) <= SAME and max(a[0], b[0]) / min(a[0], b[0]) >= ETA_FACTOR:
+                s = local_slope(pts, f, np.sqrt(ca * cb), exclude=(a, b))
                 out.append((a, b, ca, cb, (a[2] - b[2] - s * np.log(ca / cb)) / np.hypot(a[3], b[3])))
     return out
 

@@ -52,10 +52,11 @@ def test_the_fitted_power_is_put_to_the_pair_test_and_fails_where_mu_is_no_funct
     res = analyse(synthetic(0.5, rng))[0.1]  # a function of eta / kappa^0.5: the fitted power passes its pairs
     assert res[POWER]['pairs'] and verdict(POWER, res) == 'collapses'
     # a rise with eta on top of a function of eta / kappa^0.5 (as eta = 70 sits above the collapse of eta <= 50): the
-    # fitted power absorbs part of it (alpha 0.35) and a pair with the same eta / kappa^alpha, eta 3x apart, tells
+    # fitted power absorbs part of it and a pair with the same eta / kappa^alpha, eta 3x apart, tells (corrected along
+    # the local slope, which absorbs some of the rise too: 0.004 per unit eta no longer shows, 0.006 does)
     runs = synthetic(0.5, rng)
     for r in runs:
-        r['mu_star']['mean'] += 0.004 * r['params']['eta']
+        r['mu_star']['mean'] += 0.008 * r['params']['eta']
     res = analyse(runs)[0.1]
     assert abs(res['alpha'] - 0.5) > 0.1 and verdict(POWER, res) == 'fails', res[POWER]
 
@@ -81,3 +82,15 @@ def test_kappa_slopes_figure_draws_the_slopes_of_the_synthetic_points(tmp_path):
     assert path == tmp_path / 'kappa_slopes.png' and path.stat().st_size > 1000 and (tmp_path / 'kappa_slopes.pdf').exists()
     one_kappa = [r for r in synthetic(0.5, np.random.default_rng(2)) if r['params']['kappa'] == 1e4]
     assert kappa_slopes_figure(one_kappa, tmp_path / 'none') is None
+
+
+def test_the_pair_correction_follows_the_local_slope_of_a_curved_collapse():
+    """On mu* = 0.3 + 0.5 tanh(x / x0) the slope d mu*/d ln x at x0 is 0.5 x0 / x0 / cosh^2(1) = 0.21, while the mean
+    slope over x0/30 .. 30 x0 is a third of it: a pair's correction must take the local one (issue 37)."""
+    from analysis.collapse import local_slope, slope
+    x0 = 1e-3
+    pts = [(x, 1.0, 0.3 + 0.5 * np.tanh(x / x0), 0.005) for x in x0 * np.logspace(-1.5, 1.5, 13)]
+    f = lambda eta, kappa: eta / kappa  # noqa: E731
+    true = 0.5 / np.cosh(1.0) ** 2
+    assert local_slope(pts, f, x0) == pytest.approx(true, rel=0.2)
+    assert slope(pts, f) < 0.7 * true
