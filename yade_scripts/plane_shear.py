@@ -54,15 +54,31 @@ class PlaneShear(SceneRun):
         O.cell.homoDeform = 1  # Newton for total velocities; no convective term (see README)
         O.cell.flipFlippable = True  # re-tilt the Lees-Edwards cell as the strain grows
         kn = p['kappa'] * P
-        mat = O.materials.append(CohesiveTensileMat(kn=kn, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'],
+        # compress_kappa: the packing made with softer contacts (fewer, longer steps), then stiffened and settled again
+        soft = min(p['compress_kappa'], p['kappa']) * P if p['compress_kappa'] > 0 else kn
+        mat = O.materials.append(CohesiveTensileMat(kn=soft, ktOverKn=p['kt_over_kn'], frictionCoeff=p['mu'],
                                                     restitution=p['e'], pullOff=0))
         O.bodies.append([disk(c, r, mat) for c, r in zip(centres, radii)])
         self.area = float(np.sum(np.pi * radii ** 2))
         smallest = min(b.state.mass for b in O.bodies)
-        O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
-        ctrl = PlaneShearController(pressure=P, gp=p['gp'] * math.sqrt(m * kn), isotropic=True, shearRate=0,
+        O.dt = p['dt_fraction'] * collision_time(soft, p['e'], smallest / 2)
+        ctrl = PlaneShearController(pressure=P, gp=p['gp'] * math.sqrt(m * soft), isotropic=True, shearRate=0,
                                     label='shearCell')
         set_engines(cohesive_engines(verlet_distance=-p['verlet'], extra=[ctrl], lean=p['engines'] == 'lean'))
+        self.settle(ctrl)
+        if soft != kn:
+            steps = O.iter
+            self.stiffen(kn, ctrl, smallest)
+            self.settle(ctrl)
+            print(f'compressed at kappa = {soft / P:g}, then stiffened to {kn / P:g}: {steps} + {O.iter - steps} steps',
+                  flush=True)
+        print(f'compressed: nu = {self.disk_area() / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
+        self.set_cohesion(p['eta'] * P * d)
+        self.start_shear(self.controller(), p['I'] * math.sqrt(P / m), added_rate=p['I'] * math.sqrt(P / m))
+
+    def settle(self, ctrl):
+        """Isotropic compression to P until both stresses stay within 1 % of P over two checks and the kinetic stress
+        is below 1 % of P; a blow-up, or a stress that never settles, stops the run (failed.json)."""
         settled, wall = 0, time.time()
         for k in range(2000):
             self.run_steps(max(1, int(0.5 * math.sqrt(m / P) / O.dt)))
@@ -86,9 +102,22 @@ class PlaneShear(SceneRun):
             failed(self.out, UnstableRun(f't = {O.time:.0f} of the compression', f'the stress did not settle at P '
                                          f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P: settled below 1e-2)',
                                          'lower dt_fraction or raise kappa'))
-        print(f'compressed: nu = {self.disk_area() / (O.cell.hSize[0, 0] * O.cell.hSize[1, 1]):.4f} at t = {O.time:.1f}')
-        self.set_cohesion(p['eta'] * P * d)
-        self.start_shear(self.controller(), p['I'] * math.sqrt(P / m), added_rate=p['I'] * math.sqrt(P / m))
+
+    def stiffen(self, kn, ctrl, smallest):
+        """The contacts made stiffer (kn, kt, and each pair's damping, which follows kn), the time step and the
+        controller's gain with them: a packing prepared at a softer kappa, to be settled at the run's."""
+        p = self.p
+        l = math.log(p['e'])
+        for mat in O.materials:
+            mat.kn = kn
+        for i in O.interactions:
+            if i.isReal:
+                m1, m2 = O.bodies[i.id1].state.mass, O.bodies[i.id2].state.mass
+                mstar = m1 * m2 / (m1 + m2)
+                i.phys.kn, i.phys.ks = kn, p['kt_over_kn'] * kn
+                i.phys.zeta = 2 * math.sqrt(mstar * kn) * (-l) / math.sqrt(math.pi ** 2 + l ** 2)
+        O.dt = p['dt_fraction'] * collision_time(kn, p['e'], smallest / 2)
+        ctrl.gp = p['gp'] * math.sqrt(m * kn)
 
     def warm_start(self):
         """From another run's state: cohesion and shear rate set anew, the grains given the change of mean flow."""

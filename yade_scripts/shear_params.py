@@ -52,6 +52,8 @@ PARAMETERS = {
     'kt_over_kn': (0.5, lambda v: 0 <= v <= 10, 'in [0, 10]'),
     'gp': (1.0, lambda v: 0 < v <= 1e3, 'in (0, 1e3] (units of sqrt(m kn))'),
     'n': (1000, lambda v: 16 <= v <= 10 ** 6 and v == int(v), 'an integer in [16, 1e6]'),
+    'compress_kappa': (0.0, lambda v: v == 0 or 10 <= v <= 1e7, '0 (the run\'s kappa) or in [10, 1e7]: the packing is '
+                       'compressed at this softer kappa, then stiffened to the run\'s and settled again'),
     'dt_fraction': (1 / 50, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (of the binary contact time)'),
     # above 0.5 the swept bounds exceed half the cell's thickness in z (YADE's collider refuses)
     'verlet': (0.1, lambda v: 0 < v <= 0.5, 'in (0, 0.5] (collider sweep distance, in units of the smallest radius)'),
