@@ -19,6 +19,7 @@ from scipy.optimize import least_squares
 KAPPA_REF = 1e4
 # held out of the fit and predicted: the points at the stiffnesses between the grid's decades
 HELD_OUT_KAPPAS = (3e4, 9e4, 1.4e5, 2e5)
+MIN_DOF = 6  # points beyond the parameters, at least, for a fit and its leave-one-out error to mean something
 
 
 def strength(eta, kappa, c_inf, A, beta):
@@ -109,6 +110,9 @@ def closed_form(rows):
     usable = [r for r in rows if int(r['steady']) and int(r['homogeneous'])]
     held = [r for r in usable if any(abs(float(r['kappa']) / k - 1) < 1e-6 for k in HELD_OUT_KAPPAS)]
     fitted = [r for r in usable if r not in held]
+    least = max(len(m['names']) for m in MODELS.values()) + MIN_DOF
+    if len(fitted) < least:
+        raise ValueError(f'{len(fitted)} steady homogeneous points: the closed form needs {least} at least')
     out = {'mu': fit(fitted, 'mu'), 'nu': fit(fitted, 'nu'), 'domain': domain_of(fitted)}
     banded = [4 * float(r['eta']) / float(r['kappa']) for r in rows if not int(r['homogeneous'])]
     out['domain']['banded_above_4eta_over_kappa'] = min(banded) if banded else None

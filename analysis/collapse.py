@@ -252,8 +252,9 @@ def main(argv=None):
         from common.run_io import atomic_write_text
         atomic_write_text(args.out, json.dumps({str(k): v for k, v in res.items()}, indent=2) + '\n')
     if args.figure:
-        print(figure(runs, args.figure))
-        print(kappa_slopes_figure(runs, args.figure))
+        for made in (figure(runs, args.figure), kappa_slopes_figure(runs, args.figure)):
+            if made:  # None: too few points for it
+                print(made)
 
 
 if __name__ == '__main__':

@@ -91,6 +91,11 @@ def boundary_reach(y, I_law, I_dem):
     return float(y[first] - y[0]), float(y[flowing[-1]] - y[last])
 
 
+def nanmax(x):
+    x = np.asarray(x, dtype=float)
+    return float(np.max(x[np.isfinite(x)])) if np.isfinite(x).any() else float('nan')
+
+
 def compare(law, runs):
     """Per steady incline run: predicted against measured surface velocity, flow rate, plug; the profiles."""
     out = []
@@ -100,7 +105,7 @@ def compare(law, runs):
         flux = lambda v: float(np.nansum(pr['nu'] * v * pr['dy']))  # noqa: E731
         ok = np.isfinite(pr['I']) & (pr['I'] > 0) & np.isfinite(pr['I_dem'])
         out.append({'Bo': p['Bo'], 'theta': p['theta'], 'kappa': p['kappa'],
-                    'surface_velocity': {'dem': float(np.nanmax(pr['v_dem'])), 'predicted': float(np.nanmax(pr['v']))},
+                    'surface_velocity': {'dem': nanmax(pr['v_dem']), 'predicted': nanmax(pr['v'])},
                     'flow_rate': {'dem': flux(pr['v_dem']), 'predicted': flux(pr['v'])},
                     'plug_thickness': {'dem': s.get('plug_thickness'), 'predicted': plug(pr['y'], pr['I'])},
                     'I_rel_rms': float(np.sqrt(np.mean(((pr['I'][ok] - pr['I_dem'][ok]) / pr['I_dem'][ok]) ** 2))) if ok.any() else None,
@@ -142,6 +147,11 @@ def figure(rows, out_dir):
     return save(fig, out_dir, 'incline_predicted')
 
 
+def fmt(x, digits=2):
+    """x to `digits` decimals, or '–' where there is none (None, NaN: a layer with no flowing bulk, a run with no fit)."""
+    return '–' if x is None or (isinstance(x, float) and not math.isfinite(x)) else f'{x:.{digits}f}'
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--law', required=True)
@@ -149,7 +159,12 @@ def main(argv=None):
     ap.add_argument('--out')
     ap.add_argument('--figure')
     args = ap.parse_args(argv)
-    law = json.loads(Path(args.law).read_text())['closed_form']
+    law = json.loads(Path(args.law).read_text()).get('closed_form') or {}
+    if 'mu' not in law:
+        print(f"no closed form in {args.law} ({law.get('error', 'made before it')}): no incline prediction")
+        if args.out:
+            atomic_write_text(args.out, json.dumps({'law': args.law, 'error': law.get('error', 'no closed form')}) + '\n')
+        return
     steady = [(s, prof) for s, prof in load_runs(args.incline, 'steady') if prof is not None and s.get('regime') == 'steady']
     rows = compare(law, steady)
     ramps = load_runs(args.incline, 'ramp')
@@ -161,13 +176,14 @@ def main(argv=None):
     doc = {'law': args.law, 'steady': rows, 'stopping_angles': stops,
            'method': __doc__.split('\n\n')[0].replace('\n', ' ')}
     for r in rows:
-        print(f"Bo_g = {r['Bo']:g}, theta = {r['theta']:g}: surface velocity DEM {r['surface_velocity']['dem']:.2f}, law "
-              f"{r['surface_velocity']['predicted']:.2f}; flow rate {r['flow_rate']['dem']:.1f} / {r['flow_rate']['predicted']:.1f}; "
-              f"plug {r['plug_thickness']['dem']} / {r['plug_thickness']['predicted']:.1f} d; I rel. rms {r['I_rel_rms']:.3f}; "
-              f"the DEM leaves the local law within {r['boundary_reach_d']['base']} d of the base, "
-              f"{r['boundary_reach_d']['top']} d of the top of the flow")
+        print(f"Bo_g = {r['Bo']:g}, theta = {r['theta']:g}: surface velocity DEM {fmt(r['surface_velocity']['dem'])}, law "
+              f"{fmt(r['surface_velocity']['predicted'])}; flow rate {fmt(r['flow_rate']['dem'], 1)} / "
+              f"{fmt(r['flow_rate']['predicted'], 1)}; plug {fmt(r['plug_thickness']['dem'], 1)} / "
+              f"{fmt(r['plug_thickness']['predicted'], 1)} d; I rel. rms {fmt(r['I_rel_rms'], 3)}; the DEM leaves the local "
+              f"law within {fmt(r['boundary_reach_d']['base'], 1)} d of the base, {fmt(r['boundary_reach_d']['top'], 1)} d "
+              "of the top of the flow")
     for q in stops:
-        print(f"Bo_g = {q['Bo']:g}, ramp {q['ramp_rate']:g} deg/t: theta_stop DEM {q['dem']}, law {q['predicted']:.2f}")
+        print(f"Bo_g = {q['Bo']:g}, ramp {q['ramp_rate']:g} deg/t: theta_stop DEM {fmt(q['dem'])}, law {fmt(q['predicted'])}")
     if args.out:
         atomic_write_text(args.out, json.dumps(doc, indent=1) + '\n')
     if args.figure and rows:

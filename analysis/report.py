@@ -347,7 +347,7 @@ def closed_form_section(law_path):
     except (OSError, ValueError):
         return []
     if 'mu' not in form:
-        return []
+        return ['## The law, as one closed form (analysis.closed_form)', '', f"Not fitted: {form.get('error', 'no closed form')}.", '']
     lines = ['## The law, as one closed form (analysis.closed_form; `python3 -m analysis.predict eta= kappa= I=`)', '']
     for q, name in (('mu', 'μ*'), ('nu', 'ν')):
         f = form[q]
@@ -370,22 +370,27 @@ def closed_form_section(law_path):
 
 def incline_prediction_section(path):
     """The incline predicted from the law alone, read from incline_prediction.json (analysis.incline_prediction)."""
+    from analysis.incline_prediction import fmt
     try:
         doc = json.loads(Path(path).read_text())
     except (OSError, ValueError):
         return []
+    if 'steady' not in doc:
+        return ['## The incline predicted from the law (analysis.incline_prediction)', '', f"Not made: {doc.get('error')}.", '']
     lines = ['## The incline predicted from the law (analysis.incline_prediction)', '', doc['method'], '',
              '| Bo_g | θ | surface v: DEM / law | flow rate: DEM / law | plug (d): DEM / law | I: rms deviation | '
              'DEM off the local law within (d): base / top of the flow |', '|---|---|---|---|---|---|---|']
     for r in sorted(doc['steady'], key=lambda r: r['Bo']):
         b = r['boundary_reach_d']
-        lines.append(f"| {r['Bo']:g} | {r['theta']:g}° | {r['surface_velocity']['dem']:.2f} / {r['surface_velocity']['predicted']:.2f} | "
-                     f"{r['flow_rate']['dem']:.1f} / {r['flow_rate']['predicted']:.1f} | {r['plug_thickness']['dem']} / "
-                     f"{r['plug_thickness']['predicted']:.1f} | {100 * r['I_rel_rms']:.0f} % | {b['base']} / {b['top']} |")
+        rms = r['I_rel_rms']
+        lines.append(f"| {r['Bo']:g} | {r['theta']:g}° | {fmt(r['surface_velocity']['dem'])} / {fmt(r['surface_velocity']['predicted'])} | "
+                     f"{fmt(r['flow_rate']['dem'], 1)} / {fmt(r['flow_rate']['predicted'], 1)} | {fmt(r['plug_thickness']['dem'], 1)} / "
+                     f"{fmt(r['plug_thickness']['predicted'], 1)} | {fmt(None if rms is None else 100 * rms, 0)} % | "
+                     f"{fmt(b['base'], 1)} / {fmt(b['top'], 1)} |")
     if doc.get('stopping_angles'):
         lines += ['', '| Bo_g | ramp rate (°/t) | θ_stop DEM | θ_stop law |', '|---|---|---|---|']
-        lines += [f"| {q['Bo']:g} | {q['ramp_rate']:g} | {q['dem'] if q['dem'] is None else format(q['dem'], '.2f')} | "
-                  f"{q['predicted']:.2f} |" for q in sorted(doc['stopping_angles'], key=lambda q: (q['Bo'], q['ramp_rate']))]
+        lines += [f"| {q['Bo']:g} | {q['ramp_rate']:g} | {fmt(q['dem'])} | {fmt(q['predicted'])} |"
+                  for q in sorted(doc['stopping_angles'], key=lambda q: (q['Bo'], q['ramp_rate']))]
     return lines + ['']
 
 

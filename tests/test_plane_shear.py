@@ -164,8 +164,8 @@ def test_killed_run_leaves_no_summary_and_continues_from_saved_state(tmp_path):
 def test_batch_mode_runs_each_table_line(tmp_path):
     table = tmp_path / 'shear.table'
     table.write_text('I eta n strain transient_strain out\n'
-                     f"0.2 0 64 0.3 0.1 '{tmp_path / 'a'}'\n"
-                     f"0.2 10 64 0.3 0.1 '{tmp_path / 'b'}'\n")
+                     f"0.2 0 64 0.5 0.1 '{tmp_path / 'a'}'\n"
+                     f"0.2 10 64 0.5 0.1 '{tmp_path / 'b'}'\n")
     proc = subprocess.run([str(REPO / 'bin' / 'yade-batch'), '-j', '2', '--log', str(tmp_path / '%.log'), str(table),
                            str(SCENE)], capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
