@@ -241,7 +241,10 @@ def run_lock_holder(directory):
 
 def git(*args):
     try:
-        return subprocess.run(['git', '-C', str(REPO), *args], capture_output=True, text=True, timeout=10).stdout.strip()
+        # --no-optional-locks: a status never takes the index's lock (one killed by the timeout on a loaded host left
+        # .git/index.lock behind, and every git command after it failed)
+        return subprocess.run(['git', '--no-optional-locks', '-C', str(REPO), *args], capture_output=True, text=True,
+                              timeout=10).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return ''
 
