@@ -296,8 +296,9 @@ $(RESULTS)/law.json: $(SHEAR_RUNS)
 	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --points $(RESULTS)/points.csv --I-max $(LAW_I_MAX)
 
 $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
-	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX)
 	$(PYTHON) -m analysis.collapse $(SHEAR_DIR) --out $(RESULTS)/collapse.json --figure $(@D)
+	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX) \
+	  --law $(RESULTS)/law.json --collapse $(RESULTS)/collapse.json
 	$(PYTHON) -m analysis.incline_prediction --law $(RESULTS)/law.json --incline $(INCLINE_DIR) --out $(RESULTS)/incline_prediction.json --figure $(@D)
 	$(PYTHON) -m analysis.snapshots bands $(SHEAR_DIR) $(@D)
 	touch $@

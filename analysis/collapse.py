@@ -17,6 +17,7 @@ eta / kappa^alpha is put to the same pair test at its best alpha ('power').
 """
 import argparse
 import json
+from pathlib import Path
 import sys
 
 import numpy as np
@@ -229,6 +230,11 @@ def kappa_slopes_figure(runs, out_dir, I_values=(0.025, 0.1, 0.2)):
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel('d ln μ* / d ln κ')
     return save(fig, out_dir, 'kappa_slopes')
+
+
+def read_results(path):
+    """What main wrote to collapse.json, {I: analyse's result}: what the figures and the report read."""
+    return {float(k): v for k, v in json.loads(Path(path).read_text()).items()}
 
 
 def main(argv=None):

@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 
 from common.incline_profiles import bulk_mask  # noqa: E402
 from common.run_io import series_file  # noqa: E402
-from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points  # noqa: E402
+from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points, read_table  # noqa: E402
 from analysis.plotting import save  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
@@ -233,9 +233,10 @@ def fig3(incline, out_dir, ramp_slopes=2):
     return save(fig, out_dir, 'fig3_incline')
 
 
-def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
+def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf, law=None, collapse=None):
+    """law, collapse: law.json and collapse.json of the same runs, read rather than fitted again."""
     runs = combine_replicas(load_runs(shear_dir))
-    table = law_table(runs, I_max)
+    table = read_table(law) if law else law_table(runs, I_max)
     made = [fig2a(runs, out_dir, I_max), nu_z(runs, out_dir)]
     if table:
         made.append(fig2b(table, out_dir))
@@ -243,16 +244,17 @@ def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf):
     if incline:
         made.append(fig3(incline, out_dir))
         if table:
-            made.append(fig2cf(table, incline, out_dir, alpha=collapse_alpha(runs)))
+            made.append(fig2cf(table, incline, out_dir, alpha=collapse_alpha(runs, results=collapse)))
     return made
 
 
-def collapse_alpha(runs, min_points=5):
+def collapse_alpha(runs, min_points=5, results=None):
     """The exponent of eta / kappa^alpha that collapses the plane-shear points best: the mean over the I where
     analysis.collapse has at least min_points points, weighted by points - 2 (a curve through 3 points fits any
-    alpha), or None where no I has them."""
-    from analysis.collapse import analyse
-    fits = [(r['alpha'], len(r['points']) - 2) for r in analyse(runs).values()
+    alpha), or None where no I has them. results: collapse.json (analysis.collapse's), read instead of analysing."""
+    from analysis.collapse import analyse, read_results
+    res = read_results(results) if results else analyse(runs)
+    fits = [(r['alpha'], len(r['points']) - 2) for r in res.values()
             if np.isfinite(r['alpha']) and len(r['points']) >= min_points]
     return float(np.average([a for a, _ in fits], weights=[w for _, w in fits])) if fits else None
 
@@ -263,8 +265,10 @@ def main(argv=None):
     ap.add_argument('--incline', nargs='*', default=[], help='directories with finished incline runs')
     ap.add_argument('--out', required=True, help='directory for the figures')
     ap.add_argument('--I-max', type=float, default=np.inf, dest='I_max', help='fit the law up to this I')
+    ap.add_argument('--law', help="law.json of these runs (analysis.law's): its fits, not fitted again")
+    ap.add_argument('--collapse', help="collapse.json of these runs (analysis.collapse's)")
     args = ap.parse_args(argv)
-    for path in all_figures(args.shear, args.incline, args.out, args.I_max):
+    for path in all_figures(args.shear, args.incline, args.out, args.I_max, args.law, args.collapse):
         print(path)
 
 

@@ -267,6 +267,14 @@ def points_table(runs):
     return [point_row(r) for r in sorted(runs, key=lambda r: (kappa(r), r['params']['eta'], r['params']['I']))]
 
 
+def read_table(path):
+    """The per-kappa, per-eta fits that law.json holds (law_table's, written by write_outputs), keyed (kappa, eta):
+    what the figures and the report read instead of fitting again."""
+    doc = json.loads(Path(path).read_text())
+    return {(float(v['kappa']), float(v['eta'])): {k: x for k, x in v.items() if k not in ('kappa', 'eta')}
+            for v in doc['law'].values()}
+
+
 def write_outputs(table, runs, json_path=None, csv_path=None, I_max=np.inf, points_path=None):
     """The table as JSON (with the runs left out and the provenance warnings) and as CSV, and the per-point
     table, each atomically."""

@@ -14,7 +14,7 @@ import numpy as np
 from analysis.figures import load_incline
 from common.homogeneity import read_profiles, windowed_index
 from common.incline_profiles import stopped_at
-from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check
+from analysis.law import combine_replicas, kappa, law_table, load_runs, point_row, points_table, provenance_check, read_table
 from common.run_io import atomic_write_text, read_csv, series_file
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
@@ -33,8 +33,8 @@ def settings(runs, keys):
     return ', '.join(f"{k} = {'/'.join(sorted({str(r['params'].get(k, '–')) for r in runs}))}" for k in keys)
 
 
-def shear_section(runs, I_max):
-    table = law_table(runs, I_max)
+def shear_section(runs, I_max, law=None):
+    table = read_table(law) if law and Path(law).exists() else law_table(runs, I_max)
     cpu = sum(point_row(r)['cpu_s'] for r in runs)
     lines = ['## Plane shear: the law μ*(I, η) = μs*(η) + b(η) I, per stiffness κ = kn/P', '',
              f'{len(runs)} runs: {settings(runs, ["n", "dt_fraction", "gp", "target_rel_error", "target_error", "seed"])}'
@@ -142,11 +142,11 @@ def incline_section(incline):
     return lines
 
 
-def collapse_section(runs):
+def collapse_section(runs, collapse=None):
     """Which combination of eta and kappa mu* depends on (analysis.collapse): per I, each candidate's
-    roughness (1: collapses within the errors) and its falsification pairs."""
-    from analysis.collapse import CANDIDATES, POWER, analyse, verdict
-    res = analyse(runs)
+    roughness (1: collapses within the errors) and its falsification pairs. collapse: collapse.json, read."""
+    from analysis.collapse import CANDIDATES, POWER, analyse, read_results, verdict
+    res = read_results(collapse) if collapse and Path(collapse).exists() else analyse(runs)
     if not res:
         return []
     lines = ['## Which combination of η and κ? (analysis.collapse)', '',
@@ -315,17 +315,17 @@ def cost_section(runs, incline, roots, slowest=6):
     return lines + ['']
 
 
-def incline_against_law_lines(runs, incline, I_max, kappa=1e4):
+def incline_against_law_lines(runs, incline, I_max, kappa=1e4, law=None, collapse=None):
     """How far the incline's bulk layers lie from the plane-shear law at their own (I, eta): with eta as it is, and
     with the cohesion that has the layer's eta / kappa^alpha at the law's kappa (a layer's stiffness is kn / P(y))."""
     from analysis.figures import collapse_alpha, equivalent_eta, incline_layers, law_at
-    table = law_table(runs, I_max)
+    table = read_table(law) if law and Path(law).exists() else law_table(runs, I_max)
     # steady runs only: a ramp's windows are not steady flows (their unsteadiness reaches 0.1 and more)
     steady = [t for t in incline if t[0]['params']['kappa'] == kappa and t[0]['params']['protocol'] == 'steady']
     I, eta, mu, kap, local = incline_layers(steady)
     if not len(I):
         return []
-    alpha = collapse_alpha(runs)
+    alpha = collapse_alpha(runs, results=collapse if collapse and Path(collapse).exists() else None)
     rows = [('η as it is', eta)] + ([(f'η (κ / (kn/P(y)))^{alpha:.2f}', equivalent_eta(eta, local, kappa, alpha))] if alpha else [])
     lines = ['', f'Bulk layers of the steady runs against the plane-shear law at κ = {kappa:g} at their own I and η (law: μs*, b '
              'interpolated in η between fitted cohesions; layers outside them left out):', '',
@@ -397,10 +397,11 @@ def incline_prediction_section(path):
 def report(results, shear_dir, incline_dirs, out, I_max=float('inf'), wanted=None):
     runs = combine_replicas(load_runs(shear_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])
-    shear_lines, shear_wall = shear_section(runs, I_max) if runs else ([], 0)
+    law, collapse = Path(results) / 'law.json', Path(results) / 'collapse.json'  # this pass's, read, not refitted
+    shear_lines, shear_wall = shear_section(runs, I_max, law) if runs else ([], 0)
     incline_lines = incline_section(incline) if incline else []
     if incline and runs:
-        incline_lines += incline_against_law_lines(runs, incline, I_max)
+        incline_lines += incline_against_law_lines(runs, incline, I_max, law=law, collapse=collapse)
     fig_dir = Path(results) / 'figures'
     incline_cpu = sum(cpu_of(s['dir'], s.get('wall_time_s', 0)) for s, _ in incline)
     lines = [f'# Campaign report: {results}', '',
@@ -409,7 +410,7 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf'), wanted=Non
     roots = [shear_dir, *incline_dirs]
     from campaign.grid import tables
     grid_lines = grid_section(points_table(runs), failed_markers([shear_dir]), tables(wanted)) if runs else []
-    lines += (closed_form_section(Path(results) / 'law.json') + shear_lines + [''] + grid_lines + collapse_section(runs)
+    lines += (closed_form_section(law) + shear_lines + [''] + grid_lines + collapse_section(runs, collapse)
               + incline_lines + [''] + incline_prediction_section(Path(results) / 'incline_prediction.json') + failed_section(roots)
               + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
     for name, caption in FIGURES:

@@ -62,3 +62,22 @@ def test_linear_range_stops_where_the_law_bends():
     assert fit['I_lin'] == 0.1
     assert abs(fit['intercept'] - 0.26) < 1e-6 and abs(fit['slope'] - 1.4) < 1e-6
     assert linear_range(I[:3], np.array([0.3, 0.5, 0.3]), np.full(3, 0.003)) is None
+
+
+def test_the_figures_and_report_read_back_the_fits_law_json_holds(tmp_path):
+    """One pass: analysis.law writes the per-kappa fits to law.json; read_table gives the same table back, so that the
+    figures and the report use it rather than fitting again."""
+    import math
+    from analysis.law import read_table, write_outputs
+    runs = []
+    for eta, (mu_s, b) in {0: (0.25, 1.0), 50: (0.8, 3.0)}.items():
+        for I in (0.05, 0.1, 0.2):
+            runs.append({'params': {'eta': eta, 'I': I, 'kappa': 1e4}, 'mu_star': {'mean': mu_s + b * I, 'err': 0.01},
+                         'steady': {'nu': {'mean': 0.8 - 0.3 * I, 'err': 0.001}}, 'dir': f'r{eta}{I}'})
+    table = law_table(runs)
+    write_outputs(table, [], tmp_path / 'law.json')
+    back = read_table(tmp_path / 'law.json')
+    assert set(back) == set(table)
+    for key, fit in table.items():
+        for k, v in fit.items():
+            assert (math.isnan(v) and math.isnan(back[key][k])) if isinstance(v, float) and math.isnan(v) else back[key][k] == v
