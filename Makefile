@@ -163,6 +163,11 @@ TOL_ABS ?= 0.005
 MAX_STEPS ?= 30000000
 # the adaptive stop averages over at least MIN_WINDOW strain units (and 8 independent samples): common/steady.py
 MIN_WINDOW ?= 10
+# points stiffer than COMPRESS_ABOVE are compressed at COMPRESS_KAPPA, then stiffened (compress_kappa): at kappa = 1e6
+# that took 0.23 M steps of preparation instead of 6.9 M, and mu* within its errors (results/campaign.md)
+COMPRESS_ABOVE ?= 3e6
+COMPRESS_KAPPA ?= 1e5
+compress_arg = $(shell awk 'BEGIN { if ($(1) > $(COMPRESS_ABOVE)) print "compress_kappa=$(COMPRESS_KAPPA)" }')
 SHEAR_OPTS ?=
 # the campaign's points, kappa:eta:I, written once in campaign/grid.py (with why each block is there)
 grid = $(foreach k,$(1),$(foreach e,$(2),$(foreach i,$(3),$(k):$(e):$(i))))
@@ -230,7 +235,7 @@ SLURM_TIME_INCLINE ?= 1-00:00:00
 launch = $(if $(filter slurm,$(LAUNCH)),bash setup/slurm_run.sh $(@D) $(1) $(2) -- $(3),$(3) >> $(@D).log 2>&1)
 
 # every variable that reaches a run, checked by the scenes' own rules before any run starts
-CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS MIN_WINDOW SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
+CHECKED_VARS := N STRAIN TRANSIENT TOL_REL TOL_ABS MAX_STEPS MIN_WINDOW COMPRESS_ABOVE COMPRESS_KAPPA SHEAR_OPTS SHEAR_POINTS ETA I KAPPA H LENGTH KAPPA_INCLINE \
   DURATION TRANSIENT_TIME RAMP_RATE RAMP_TRANSIENT INCLINE RAMP INCLINE_OPTS REPLICAS LAUNCH RESULTS
 .PHONY: check-vars
 check-vars:
@@ -259,7 +264,8 @@ shear_eta = $(patsubst eta%,%,$(word 2,$(call shear_point,$(1))))
 shear_seed = $(if $(word 3,$(call shear_point,$(1))),seed=$(patsubst s%,%,$(word 3,$(call shear_point,$(1)))))
 shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_kappa,$*) $(call shear_seed,$*) n=$(N) \
   strain=$(STRAIN) transient_strain=$(TRANSIENT) target_rel_error=$(call replica_tol,$(TOL_REL)) \
-  target_error=$(call replica_tol,$(TOL_ABS)) min_window_strain=$(MIN_WINDOW) max_steps=$(MAX_STEPS) $(SHEAR_OPTS) out=$(@D)
+  target_error=$(call replica_tol,$(TOL_ABS)) min_window_strain=$(MIN_WINDOW) max_steps=$(MAX_STEPS) \
+  $(call compress_arg,$(call shear_kappa,$*)) $(SHEAR_OPTS) out=$(@D)
 $(SHEAR_DIR)/%/summary.json: | plugin check-vars
 	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
 	  $(call launch,cf-shear-$(subst /,-,$*),$(SLURM_TIME_SHEAR),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args)) \

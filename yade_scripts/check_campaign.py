@@ -16,7 +16,8 @@ from shear_params import check as check_shear  # noqa: E402
 
 # variable: scene parameter it becomes (for the message)
 SHEAR_VARS = {'N': 'n', 'STRAIN': 'strain', 'TRANSIENT': 'transient_strain', 'TOL_REL': 'target_rel_error',
-              'TOL_ABS': 'target_error', 'MAX_STEPS': 'max_steps', 'MIN_WINDOW': 'min_window_strain'}
+              'TOL_ABS': 'target_error', 'MAX_STEPS': 'max_steps', 'MIN_WINDOW': 'min_window_strain',
+              'COMPRESS_KAPPA': 'compress_kappa'}
 INCLINE_VARS = {'H': 'H', 'LENGTH': 'L', 'KAPPA_INCLINE': 'kappa', 'DURATION': 'duration',
                 'TRANSIENT_TIME': 'transient', 'RAMP_RATE': 'ramp_rate', 'RAMP_TRANSIENT': 'transient'}
 
@@ -94,6 +95,10 @@ def check(env):
     if r > 1 and 'seed' in shear_opts:
         raise BadInput('make: SHEAR_OPTS sets seed with REPLICAS > 1: the replicas take seeds 1 to REPLICAS')
     common = {p: env[v] for v, p in SHEAR_VARS.items() if v in env}
+    above = env.get('COMPRESS_ABOVE', '3e6')
+    if number(above) is None or not number(above) > 0:
+        raise BadInput(f'make: COMPRESS_ABOVE = {above!r}: must be a number > 0 (the kappa above which points are compressed '
+                       f'at COMPRESS_KAPPA){not_a_number(above)}')
     for v in ('ETA', 'I', 'KAPPA'):
         for w in env.get(v, '').split():
             if number(w) is None:

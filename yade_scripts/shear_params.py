@@ -107,7 +107,7 @@ def check(params):
 
 
 # what a continued run may change: how long it runs and when it stops (not the physics, the records or the seed)
-RESUME_MAY_DIFFER = ('strain', 'target_error', 'target_rel_error', 'min_window_strain', 'max_steps', 'checkpoint_strain', 'state_every',
+RESUME_MAY_DIFFER = ('strain', 'target_error', 'target_rel_error', 'min_window_strain', 'max_steps', 'compress_kappa', 'checkpoint_strain', 'state_every',
                      'transient_strain', 'engines', 'out')
 
 # settings a warm start must share with the run it starts from (I and eta may differ)
