@@ -368,6 +368,49 @@ def closed_form_section(law_path):
     return lines
 
 
+SMALL_ETA = (0.0, 2.0, 5.0, 10.0)
+
+
+def small_cohesion_section(rows):
+    """How mu* and nu start to change with eta (issue 37): per kappa and I, their values at eta = 0, 2, 5, 10, the
+    change from eta = 0 in combined errors, and the slope d/d eta from eta = 0 to 2 and to 5 (linear while the two
+    agree within their errors)."""
+    at = {(r['kappa'], r['eta'], r['I']): r for r in rows if r['steady'] and r['homogeneous']}
+    table = []
+    for (kap, I) in sorted({(k, i) for k, e, i in at if e in SMALL_ETA[1:3]}):
+        base = at.get((kap, 0.0, I))
+        if base is None:
+            continue
+        for q in ('mu', 'nu'):
+            cells, slopes, first = [], {}, None
+            for eta in SMALL_ETA:
+                p = at.get((kap, eta, I))
+                if p is None:
+                    cells.append('–')
+                    continue
+                z = (p[q] - base[q]) / math.hypot(p[q + '_err'], base[q + '_err']) if eta else 0.0
+                cells.append(f"{p[q]:.4f} ± {p[q + '_err']:.4f}" + (f' ({z:+.1f}σ)' if eta else ''))
+                if eta and first is None and abs(z) > 2:
+                    first = eta
+                if eta in (2.0, 5.0):
+                    slopes[eta] = ((p[q] - base[q]) / eta, math.hypot(p[q + '_err'], base[q + '_err']) / eta)
+            linear = ''
+            if len(slopes) == 2:
+                (s2, e2), (s5, e5) = slopes[2.0], slopes[5.0]
+                linear = (f'{s2:+.4f} ± {e2:.4f} / {s5:+.4f} ± {e5:.4f}: '
+                          + ('linear' if abs(s2 - s5) <= 2 * math.hypot(e2, e5) else 'not linear'))
+            table.append(f"| {kap:g} | {I:g} | {'μ*' if q == 'mu' else 'ν'} | " + ' | '.join(cells)
+                         + f" | {linear} | {'–' if first is None else format(first, 'g')} |")
+    if not table:
+        return []
+    return ['## Small cohesion: how μ* and ν start to change with η', '',
+            'Per κ and I, the values at η = 0, 2, 5, 10 (in brackets: the change from η = 0 in combined errors), the slope '
+            'd/dη from η = 0 to 2 and to 5 (linear when they agree within two combined errors), and the first η whose '
+            'change exceeds 2σ.', '',
+            '| κ | I | | η = 0 | η = 2 | η = 5 | η = 10 | slope to 2 / to 5 | first η beyond 2σ |',
+            '|---|---|---|---|---|---|---|---|---|'] + table + ['']
+
+
 def incline_prediction_section(path):
     """The incline predicted from the law alone, read from incline_prediction.json (analysis.incline_prediction)."""
     from analysis.incline_prediction import fmt
@@ -410,7 +453,8 @@ def report(results, shear_dir, incline_dirs, out, I_max=float('inf'), wanted=Non
     roots = [shear_dir, *incline_dirs]
     from campaign.grid import tables
     grid_lines = grid_section(points_table(runs), failed_markers([shear_dir]), tables(wanted)) if runs else []
-    lines += (closed_form_section(law) + shear_lines + [''] + grid_lines + collapse_section(runs, collapse)
+    lines += (closed_form_section(law) + shear_lines + [''] + grid_lines
+              + (small_cohesion_section(points_table(runs)) if runs else []) + collapse_section(runs, collapse)
               + incline_lines + [''] + incline_prediction_section(Path(results) / 'incline_prediction.json') + failed_section(roots)
               + (cost_section(runs, incline, roots) if runs else []) + ['## Figures', ''])
     for name, caption in FIGURES:
