@@ -32,6 +32,18 @@ LAYERS = 8  # the velocity profile: v_x/(gamma_dot H) in layers of y/H, per reco
 PROFILE_COLUMNS = ['strain'] + [f'layer{j}' for j in range(LAYERS)]
 
 
+def time_left(history, settled_at=0.01):
+    """', ~N s left' from how fast the stress's relative distance from P fell over the last 20 checks (its log
+    against wall time, a straight line where the relaxation is exponential), or '' while it does not fall."""
+    if len(history) < 20:
+        return ''
+    t, log_off = np.array(history[-20:]).T
+    rate = np.polyfit(t, log_off, 1)[0]
+    if not rate < 0 or log_off[-1] <= math.log(settled_at) or log_off[-1] > math.log(0.5):  # not yet near P: unknown
+        return ''
+    return f', ~{(math.log(settled_at) - log_off[-1]) / rate:.0f} s left at this rate'
+
+
 class PlaneShear(SceneRun):
     scene, kind_key, runs_dir = 'plane shear', 'I', 'shear'
     parameters, check, may_differ, run_name = PARAMETERS, staticmethod(check), RESUME_MAY_DIFFER, staticmethod(run_name)
@@ -79,7 +91,7 @@ class PlaneShear(SceneRun):
     def settle(self, ctrl):
         """Isotropic compression to P until both stresses stay within 1 % of P over two checks and the kinetic stress
         is below 1 % of P; a blow-up, or a stress that never settles, stops the run (failed.json)."""
-        settled, wall = 0, time.time()
+        settled, wall, history = 0, time.time(), []
         for k in range(2000):
             self.run_steps(max(1, int(0.5 * math.sqrt(m / P) / O.dt)))
             s, kinetic = ctrl.stress, ctrl.kineticStress.trace()
@@ -95,9 +107,11 @@ class PlaneShear(SceneRun):
             settled = settled + 1 if ok else 0
             if settled == 2:
                 break
+            off = max(abs(s[0, 0] / P - 1), abs(s[1, 1] / P - 1), 1e-12)
+            history.append((time.time(), math.log(off)))
             if k % 20 == 19:
                 print(f'compressing: t = {O.time:.0f}, stress {s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P '
-                      f'({time.time() - wall:.0f} s)', flush=True)
+                      f'({time.time() - wall:.0f} s{time_left(history)})', flush=True)
         else:
             failed(self.out, UnstableRun(f't = {O.time:.0f} of the compression', f'the stress did not settle at P '
                                          f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P: settled below 1e-2)',
