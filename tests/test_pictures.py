@@ -1,6 +1,7 @@
 """Pictures of the flow (yade_scripts/export_state.py, analysis/snapshots.py): a saved state exported with its disks
 wrapped into the periodic cell and read back by VTK's own reader, its picture, a movie, and the space-time map of
 the local shear rate (1 everywhere in a homogeneous flow, a peak in a band)."""
+import json
 import subprocess
 
 import numpy as np
@@ -26,24 +27,36 @@ def exported(tmp_path_factory):
     return run, out
 
 
+READ_VTK = """
+import json, sys, vtk
+def read(path):
+    r = vtk.vtkPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+d, c = read(sys.argv[1]), read(sys.argv[2])
+radius = d.GetPointData().GetArray('radius')
+print(json.dumps({'points': [d.GetPoint(k) for k in range(d.GetNumberOfPoints())],
+                  'radius': [radius.GetValue(k) for k in range(d.GetNumberOfPoints())], 'lines': c.GetNumberOfLines()}))
+"""
+
+
 def test_vtk_files_read_back_with_every_disk_inside_the_cell_and_every_contact(exported):
-    vtk = pytest.importorskip('vtk')  # Debian's python3-vtk9, which make setup installs
+    # VTK's reader sets the process's locale to "C", which would make later tests decode their output as ASCII:
+    # it reads in a process of its own
     _, out = exported
+    proc = subprocess.run(['/usr/bin/python3', '-c', READ_VTK, str(out / 'disks.vtk'), str(out / 'contacts.vtk')],
+                          capture_output=True, text=True, timeout=120)
+    if proc.returncode and 'No module named' in proc.stderr:
+        pytest.skip("Debian's python3-vtk9 is missing (make setup installs it)")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    got = json.loads(proc.stdout)
     snap = dict(np.load(out / 'state.npz'))
-    reader = vtk.vtkPolyDataReader()
-    reader.SetFileName(str(out / 'disks.vtk'))
-    reader.Update()
-    disks = reader.GetOutput()
-    assert disks.GetNumberOfPoints() == 100 == len(snap['x'])
-    pts = np.array([disks.GetPoint(k) for k in range(100)])
+    pts = np.array(got['points'])
+    assert len(pts) == 100 == len(snap['x'])
     assert np.all((pts[:, 0] >= 0) & (pts[:, 0] < snap['L']) & (pts[:, 1] >= 0) & (pts[:, 1] < snap['H']))
-    radius = disks.GetPointData().GetArray('radius')
-    assert np.allclose([radius.GetValue(k) for k in range(100)], snap['r']) and 0.4 <= snap['r'].min() <= snap['r'].max() <= 0.6
-    reader = vtk.vtkPolyDataReader()
-    reader.SetFileName(str(out / 'contacts.vtk'))
-    reader.Update()
-    contacts = reader.GetOutput()
-    assert contacts.GetNumberOfLines() == len(snap['force']) > 50
+    assert np.allclose(got['radius'], snap['r']) and 0.4 <= snap['r'].min() <= snap['r'].max() <= 0.6
+    assert got['lines'] == len(snap['force']) > 50
     # a contact's line joins overlapping disks: its length is below the sum of their radii
     lengths = np.linalg.norm(snap['seg'][:, 1] - snap['seg'][:, 0], axis=1)
     assert np.all(lengths < 2 * 0.6) and np.all(lengths > 2 * 0.4 * 0.9)

@@ -48,7 +48,8 @@ def make_quick(results, env, launch=None):
     if launch:
         args.append(f'LAUNCH={launch}')
     start = time.time()
-    proc = subprocess.Popen(args, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    proc = subprocess.Popen(args, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, encoding='utf-8',
+                            errors='replace', env=env)  # the law table prints ±, whatever the locale
     return proc, start
 
 
