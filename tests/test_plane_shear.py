@@ -172,6 +172,7 @@ def test_batch_mode_runs_each_table_line(tmp_path):
     for name, eta in (('a', 0), ('b', 10)):
         summary = json.loads((tmp_path / name / 'summary.json').read_text())
         assert summary['params']['eta'] == eta and summary['params']['n'] == 64
+        assert 'mu* = ' in (tmp_path / name / 'run.log').read_text()  # what the job printed, in its run directory
 
 
 @pytest.mark.slow

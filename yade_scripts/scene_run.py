@@ -21,6 +21,7 @@ written last. A scene is a subclass that says its set-up:
 A scene's engines may call Python by name (a PyRunner's 'recorder.record()'): `expose(name=obj)` puts an object where
 YADE evaluates those commands.
 """
+import os
 import sys
 import time
 from pathlib import Path
@@ -28,6 +29,31 @@ from pathlib import Path
 from common.run_io import REPO
 from run_lifecycle import RunDir
 from scene_params import read_params
+
+
+class Tee:
+    """A stream that writes to two: the console (or yade-batch's log) and the run directory's run.log."""
+
+    def __init__(self, first, second):
+        self.first, self.second = first, second
+
+    def write(self, text):
+        self.first.write(text)
+        try:
+            self.second.write(text)
+        except OSError:  # a full disk: the console still has it, and the run's own writes stop it with one line
+            pass
+        return len(text)
+
+    def flush(self):
+        self.first.flush()
+        try:
+            self.second.flush()
+        except OSError:
+            pass
+
+    def __getattr__(self, name):
+        return getattr(self.first, name)
 
 
 def expose(**objects):
@@ -87,6 +113,9 @@ class SceneRun:
         self.wall_start = time.time()
         self.run = RunDir(self.out, p, self.scene, kind_key=self.kind_key, may_differ=self.may_differ,
                           state_every=p[self.state_key])
+        if os.environ.get('YADE_BATCH'):  # a yade-batch job: what it prints also goes to its run directory's run.log
+            log = open(self.out / 'run.log', 'a', buffering=1)
+            sys.stdout, sys.stderr = Tee(sys.stdout, log), Tee(sys.stderr, log)
         if self.run.finished:
             more = self.asks_more()
             if not more:
