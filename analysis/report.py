@@ -24,6 +24,10 @@ FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a
            ('incline_predicted', 'the incline predicted from the law: v(y) and I(y), DEM against the law, per Bo_g'),
            ('spacetime_banded', 'the most banded run: local shear rate across the height against strain (a band, wandering)'),
            ('spacetime_homogeneous', 'a homogeneous run at the same stiffness, the same map'),
+           ('state_banded', 'a banded state (η = 70, κ = 1e4, I = 0.05, n = 600, strain 40; make snapshots): disks by their '
+                            'velocity fluctuation, contacts by their normal force (red: repulsion, blue: attraction); '
+                            'movie: figures/banded.mp4'),
+           ('state_homogeneous', 'a homogeneous state (η = 10, the same cell and strain)'),
            ('nu_z_of_I', 'solid fraction and coordination number against I'),
            ('collapse_mu_nu', 'μ* and ν against η, the attraction range 4 Nc/kn, the adhesion energy 8 Nc²/(3 kn) and η/κ^α with the best α, per κ'),
            ('kappa_slopes', 'd ln μ*/d ln κ against η, per pair of stiffnesses and I (one power η/κ^α would put them on one curve)')]
