@@ -45,10 +45,10 @@ void LeanState::loadContact(size_t i, const shared_ptr<Interaction>& I)
 	p.dirty    = false;
 	if (!I->isReal()) return;
 	h.geom = dynamic_cast<ScGeom*>(I->geom.get());
-	h.phys = dynamic_cast<CohesiveTensilePhys*>(I->phys.get());
+	h.phys = dynamic_cast<Law::Phys*>(I->phys.get());
 	if (!h.geom || !h.phys)
 		throw std::runtime_error("DiskContactLoop: interaction #" + std::to_string(I->getId1()) + "+#" + std::to_string(I->getId2())
-		                         + " has no ScGeom and CohesiveTensilePhys; use InteractionLoop for other contacts.");
+		                         + " has no ScGeom and physics of " + Law::materialName + "; use InteractionLoop for other contacts.");
 	p.real = true;
 	c.nx   = h.geom->normal[0];
 	c.ny   = h.geom->normal[1];
@@ -62,15 +62,10 @@ void LeanState::refresh(size_t i)
 	c.cellDist      = h.I->cellDist;
 	pairs[i].imaged = c.cellDist != Vector3i::Zero();
 	if (!h.phys) return;
-	const CohesiveTensilePhys& p = *h.phys;
-	c.kn                         = p.kn;
-	c.ks                         = p.ks;
-	c.zeta                       = p.zeta;
-	c.pullOff                    = p.pullOff;
-	c.mu                         = p.frictionCoeff;
-	c.prevHdot                   = p.prevHdot;
-	c.tx                         = p.shearForce[0];
-	c.ty                         = p.shearForce[1];
+	const Law::Phys& p = *h.phys;
+	Law::read(p, c.law);
+	c.tx = p.shearForce[0];
+	c.ty = p.shearForce[1];
 }
 
 void LeanState::readBoxes(Scene* scene)
@@ -144,7 +139,7 @@ void LeanState::recomputeOutcomes(Scene* scene)
 		const Contact& c = contacts[i];
 		const auto [bx, by, dvx, dvy] = branch(s1, s2, p, i, periodic, hSize, *scene);
 		const Real dist = std::sqrt(bx * bx + by * by), h = s1.radius + s2.radius - dist;
-		const Real N    = cohesive_tensile::normal_force(c.kn, c.zeta, c.pullOff, h, -(dvx * c.nx + dvy * c.ny));
+		const Real N    = Law::normalForce(c.law, h, -(dvx * c.nx + dvy * c.ny));
 		outcomes[i]     = Outcome { h, N, s1.x + (s1.radius - 0.5 * h) * c.nx, s1.y + (s1.radius - 0.5 * h) * c.ny, 0, 0 };
 	}
 	outcomesStored = true;
@@ -160,15 +155,12 @@ void LeanState::writeContacts(Scene* scene)
 		const Contact&       c = contacts[i];
 		const Outcome&       o = outcomes[i];
 		ScGeom&              g = *handles[i].geom;
-		CohesiveTensilePhys& p = *handles[i].phys;
+		Law::Phys&           p = *handles[i].phys;
 		g.normal               = Vector3r(c.nx, c.ny, 0);
 		g.penetrationDepth     = o.h;
 		g.contactPoint         = Vector3r(o.cx, o.cy, 0);
 		g.shearInc             = Vector3r(o.incx, o.incy, 0);
-		p.prevHdot             = c.prevHdot;
-		p.elasticNormalForce   = cohesive_tensile::elastic_normal_force(c.kn, o.h);
-		p.totalNormalForce     = o.N;
-		p.isAttractive         = o.N < 0;
+		Law::write(c.law, o.h, o.N, p);
 		p.normalForce          = Vector3r(o.N * c.nx, o.N * c.ny, 0);
 		p.shearForce           = Vector3r(c.tx, c.ty, 0);
 	}
@@ -208,16 +200,9 @@ void LeanState::makeReal(Scene* scene, size_t i)
 	checkDisk(p.slot1);
 	checkDisk(p.slot2);
 	const auto mass = [this](Body::id_t s) { return massForCollision(motion[s].dynamic, double(disks[s].mass)); };
-	const CohesiveTensilePhys::Constants k
-	        = CohesiveTensilePhys::constantsBetween(*parts[p.slot1].cohesive, *parts[p.slot2].cohesive, mass(p.slot1), mass(p.slot2));
-	// what loadContact would read from a new CohesiveTensilePhys (between, and its defaults); the normal is the step's
+	// what loadContact would read from the law's new physics object; the normal is the step's
 	Contact& c = contacts[i];
-	c.kn       = k.kn;
-	c.ks       = k.ks;
-	c.zeta     = k.zeta;
-	c.pullOff  = k.pullOff;
-	c.mu       = k.frictionCoeff;
-	c.prevHdot = NaN;
+	Law::between(*parts[p.slot1].lawMaterial, *parts[p.slot2].lawMaterial, mass(p.slot1), mass(p.slot2), c.law);
 	c.tx = c.ty = 0;
 	pairs[i].real      = true;
 	handles[i].geom    = nullptr;
@@ -228,7 +213,7 @@ void LeanState::makeReal(Scene* scene, size_t i)
 void LeanState::checkDisk(Body::id_t k) const
 {
 	const Parts& q = parts[k];
-	lean_state_detail::checkDisk(bodyOf[k], q.sphere, q.cohesive, motion[k].z);
+	lean_state_detail::checkDisk(bodyOf[k], q.sphere, q.lawMaterial, motion[k].z);
 }
 
 void LeanState::resizeBodies(size_t n)
@@ -298,7 +283,7 @@ void LeanState::makeObjects(size_t i)
 	auto                           g  = shared_ptr<ScGeom>(new ScGeom);
 	g->radius1                        = disks[p.slot1].radius;
 	g->radius2                        = disks[p.slot2].radius;
-	auto phys = CohesiveTensilePhys::withConstants({ c.kn, c.ks, c.mu, c.pullOff, c.zeta });
+	auto phys = Law::make(c.law);
 	handles[i].geom = g.get();
 	handles[i].phys = phys.get();
 	I->geom         = std::move(g);
@@ -421,11 +406,8 @@ void LeanState::contactStep(Scene* scene, bool extrapolateRate, bool sumStress, 
 			const Real   rvx = alpha * dvx + spin * ny, rvy = alpha * dvy - spin * nx;
 			const Real   rvn = rvx * nx + rvy * ny;
 			const double inc[2] = { (rvx - rvn * nx) * dt, (rvy - rvn * ny) * dt };
-			// the law (cohesive_tensile::contact_step, as CohesiveTensilePhys::step<2>)
-			double     prev = c.prevHdot;
-			const Real N    = cohesive_tensile::contact_step<2>(c.kn, c.ks, c.zeta, c.pullOff, c.mu, h, -(dvx * nx + dvy * ny), prev,
-                                                         extrapolateRate, T, inc);
-			c.prevHdot      = prev;
+			// the law (its policy's step: for the cohesive law, cohesive_tensile::contact_step, as CohesiveTensilePhys::step<2>)
+			const Real N    = Law::step(c.law, h, -(dvx * nx + dvy * ny), extrapolateRate, T, inc);
 			c.tx            = T[0];
 			c.ty            = T[1];
 			p.dirty         = true;

@@ -7,7 +7,7 @@
 // the end of a run, which is what saves the traffic through YADE's scattered heap objects.
 #pragma once
 
-#include "CohesiveTensile.hpp"
+#include "CohesiveTensileLaw.hpp"
 #include "PeriodicGridCollider.hpp"
 #include "box_pairs_kernel.h"
 #include "prefetch_bodies.h"
@@ -30,6 +30,8 @@ namespace yade {
 class DiskNewtonIntegrator;
 
 struct LeanState {
+	// the contact law the lean path steps (its policy: CohesiveTensileLaw.hpp); the only place it is named here
+	using Law = CohesiveTensileLaw;
 	// what the contact step reads of a disk, and the integrator of its mass: one cache line (a contact's disks are
 	// read out of order, and at 48 bytes half of them took two lines), so that the kinetic stress reads nothing else
 	struct alignas(64) Disk {
@@ -83,8 +85,8 @@ struct LeanState {
 	};
 	struct Contact {
 		Vector3i cellDist;
-		Real     kn, ks, zeta, pullOff, mu, prevHdot;
-		Real       tx, ty; // the elastic tangential force (CohesiveTensilePhys::shearForce)
+		Law::Record law; // the law's constants and history
+		Real       tx, ty; // the elastic tangential force (the law's IPhys::shearForce)
 		Real       nx, ny; // the normal at the last step
 	};
 	// what the step leaves for YADE's ScGeom and CohesiveTensilePhys, written back on demand
@@ -97,7 +99,7 @@ struct LeanState {
 	struct Handle {
 		shared_ptr<Interaction> I; // held, so that its address is never reused by a new interaction
 		ScGeom*                 geom; // null for a potential contact, and for a real one not yet given its objects
-		CohesiveTensilePhys*    phys;
+		Law::Phys*              phys;
 		long                    madeReal; // the step it began, for Interaction::iterMadeReal
 	};
 	std::vector<Pair>    pairs;
@@ -116,7 +118,7 @@ struct LeanState {
 	// n = 16 000, perf)
 	struct Parts {
 		shared_ptr<Material>      material; // held, so that a replaced material's address is never its successor's
-		const CohesiveTensileMat* cohesive = nullptr; // material as a CohesiveTensileMat (cast when material changed)
+		const Law::Material* lawMaterial = nullptr; // material as the law's (cast when material changed)
 		bool                      sphere   = false;
 		bool                      gridBody = false; // PeriodicGridCollider::gridBody: a standalone, bounded sphere
 		decltype(Body::groupMask) mask     = 0;
@@ -207,11 +209,11 @@ private:
 // The passes over YADE's objects, inline (always: their prefetches must reach the code of the engines that call them,
 // where tests/test_lean_path.py looks for them in the built plugin)
 namespace lean_state_detail {
-	inline void checkDisk(Body::id_t id, bool sphere, bool cohesive, Real z)
+	inline void checkDisk(Body::id_t id, bool sphere, bool lawMaterial, Real z)
 	{
-		if (!sphere || !cohesive)
-			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id)
-			                         + " is not a Sphere of CohesiveTensileMat; use InteractionLoop for other bodies.");
+		if (!sphere || !lawMaterial)
+			throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id) + " is not a Sphere of "
+			                         + LeanState::Law::materialName + "; use InteractionLoop for other bodies.");
 		if (z != 0) throw std::runtime_error("DiskContactLoop: body #" + std::to_string(id) + " is out of the plane z = 0.");
 	}
 }
@@ -244,9 +246,9 @@ inline void LeanState::readBodies(Scene* scene, bool disksOnly)
 		q.gridBody              = PeriodicGridCollider::gridBody(*b);
 		if (q.material != b->material) {
 			q.material = b->material;
-			q.cohesive = dynamic_cast<const CohesiveTensileMat*>(b->material.get());
+			q.lawMaterial = dynamic_cast<const Law::Material*>(b->material.get());
 		}
-		if (check) lean_state_detail::checkDisk(Body::id_t(id), q.sphere, q.cohesive, pos[2]);
+		if (check) lean_state_detail::checkDisk(Body::id_t(id), q.sphere, q.lawMaterial, pos[2]);
 		// radius 0 for another shape: the integrator alone moves other shapes too (the contact loop refuses them)
 		disks[k] = Disk { pos[0], pos[1], st.vel[0], st.vel[1], st.angVel[2], sphere ? sphere->radius : 0, dynamic ? st.mass : 0,
 			           st.inertia[2] };
@@ -280,7 +282,7 @@ inline void LeanState::readContacts(Scene* scene)
 			const Interaction& ahead = *container[i + 8];
 			__builtin_prefetch(&ahead.getId1());
 			__builtin_prefetch(&ahead.cellDist);
-			if (const CohesiveTensilePhys* p = handles[i + 8].phys) {
+			if (const Law::Phys* p = handles[i + 8].phys) {
 				__builtin_prefetch(&p->kn);
 				__builtin_prefetch(&p->shearForce);
 				__builtin_prefetch(&p->frictionCoeff);
