@@ -4,6 +4,7 @@
 #pragma once
 
 #include "LeanState.hpp"
+#include "LeanStepClient.hpp"
 
 #include <core/GlobalEngine.hpp>
 #include <lib/base/Math.hpp>
@@ -12,7 +13,18 @@
 
 namespace yade {
 
-class LayerStressIntegrator : public GlobalEngine {
+class LayerStressIntegrator : public GlobalEngine, public LeanStepClient {
+	// inside a LeanStep: at its sampling steps it reads this step's contact forces, from the arrays when the contact
+	// step stored them, else from the objects
+	bool readsOutcomesNow(bool) const override { return samplesNow(); }
+	Ran  runOnArrays(const LeanState& state, bool outcomesCurrent, bool) override
+	{
+		if (!samplesNow()) return Ran::no;
+		if (!outcomesCurrent) return Ran::needsObjects;
+		sampleArrays(state);
+		return Ran::yes;
+	}
+
 	struct Grain {
 		Real mass, vx, vy;
 		int  layer;

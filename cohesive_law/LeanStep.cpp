@@ -1,8 +1,6 @@
 #include "LeanStep.hpp"
 #include "DiskContactLoop.hpp"
 #include "DiskNewtonIntegrator.hpp"
-#include "LayerStressIntegrator.hpp"
-#include "PlaneShearController.hpp"
 
 #include <core/Omega.hpp>
 #include <core/Scene.hpp>
@@ -62,14 +60,15 @@ bool LeanStep::sameEngines(const Scene& scene, const std::vector<shared_ptr<Engi
 void LeanStep::classify()
 {
 	kinds.clear();
+	clients.clear();
 	for (const auto& e : engines) {
 		Engine* p = e.get();
+		clients.push_back(dynamic_cast<LeanStepClient*>(p));
 		kinds.push_back(dynamic_cast<DiskContactLoop*>(p) ? Kind::contactLoop
 		                : dynamic_cast<DiskNewtonIntegrator*>(p) ? Kind::newton
 		                : dynamic_cast<InsertionSortCollider*>(p) ? Kind::collider
 		                : dynamic_cast<ForceResetter*>(p) ? Kind::forceReset
-		                : dynamic_cast<PlaneShearController*>(p) ? Kind::controller
-		                : dynamic_cast<LayerStressIntegrator*>(p) ? Kind::layers
+		                : clients.back() ? Kind::client
 		                : (dynamic_cast<PyRunner*>(p) && typeid(*p) == typeid(PyRunner)) ? Kind::pyRunner
 		                                                                             : Kind::foreign);
 	}
@@ -136,11 +135,8 @@ bool LeanStep::outcomesMayBeRead(size_t loop) const
 			case Kind::newton:
 			case Kind::collider:
 			case Kind::forceReset: continue; // known: they read no contact's outcome (the collider writes only the bodies)
-			case Kind::controller:
-				if (controllerKnown()) continue; // as action() runs it
-				return true;
-			case Kind::layers:
-				if (static_cast<const LayerStressIntegrator*>(e)->samplesNow()) return true;
+			case Kind::client:
+				if (clients[k]->readsOutcomesNow(controllerKnown())) return true;
 				continue;
 			case Kind::pyRunner:
 				if (mayActivate(*static_cast<const PyRunner*>(e), *scene)) return true;
@@ -220,16 +216,12 @@ void LeanStep::action()
 					forcesResetDue = false;
 				}
 				state.forcesZeroIter = forces.synced ? scene->iter : -1; // not synced after a reset: permanent forces
-			} else if (kind == Kind::controller && controllerKnown()) {
-				ran = e->isActivated();
-				if (ran) e->action(); // the cell and the contact loop's stress sums only
-			} else if (kind == Kind::layers) {
-				auto* layers = static_cast<LayerStressIntegrator*>(e.get());
-				// from the arrays after this step's contact step (else from the objects); nothing at the other steps
-				if (!layers->samplesNow()) ran = false;
-				else if (state.outcomesIter == scene->iter) layers->sampleArrays(state);
-				else
-					ran = runForeign(*e);
+			} else if (kind == Kind::client) { // it runs on the arrays, or asks for the objects
+				switch (clients[k]->runOnArrays(state, state.outcomesIter == scene->iter, controllerKnown())) {
+					case LeanStepClient::Ran::yes: break;
+					case LeanStepClient::Ran::no: ran = false; break;
+					case LeanStepClient::Ran::needsObjects: ran = runForeign(*e); break;
+				}
 			} else
 				ran = runForeign(*e);
 			if (timing && ran) {

@@ -1,12 +1,13 @@
 // The step of the lean 2D path on its own arrays (docs/lean_state.md): one engine that holds the scene's engines
 // and runs them in turn, so that it knows when an engine outside the lean path runs. DiskContactLoop,
-// DiskNewtonIntegrator, ForceResetter and PlaneShearController work on (or beside) LeanState's arrays; before any
+// DiskNewtonIntegrator, ForceResetter and any LeanStepClient (PlaneShearController, LayerStressIntegrator) work on (or beside) LeanState's arrays; before any
 // other engine that is activated, the arrays are written back to YADE's objects, and after it they are read again.
 // At the end of the last step of a run they are written back, and the next step reads everything anew, so edits
 // from Python between runs, O.save and O.load all see and give exact objects.
 #pragma once
 
 #include "LeanState.hpp"
+#include "LeanStepClient.hpp"
 
 #include <pkg/common/Collider.hpp>
 
@@ -23,8 +24,9 @@ class DiskContactLoop;
 class LeanStep : public Collider {
 	// what each of engines is to the step, found once for a list of engines (dynamic_cast and typeid compare type
 	// names across the plugins' libraries: ~30 casts a step were 1.5 % of a step at n = 1000, perf)
-	enum class Kind { contactLoop, newton, collider, forceReset, controller, layers, pyRunner, foreign };
+	enum class Kind { contactLoop, newton, collider, forceReset, client, pyRunner, foreign }; // client: a LeanStepClient
 	std::vector<Kind>                kinds;       // by index of engines
+	std::vector<LeanStepClient*>     clients;     // by index of engines: the engine as a LeanStepClient, or null
 	const DiskContactLoop*           sceneLoop = nullptr; // findContactLoop(*scene) for these engines
 	std::vector<boost::weak_ptr<Engine>> seenEngines; // the engines kinds are of
 	void                             classify();

@@ -3,6 +3,8 @@
 // dH/dt = (sigma_yy - P) L / gp. The height rule is a pure function in plane_shear_kernel.h.
 #pragma once
 
+#include "LeanStepClient.hpp"
+
 #include <core/GlobalEngine.hpp>
 #include <lib/base/Math.hpp>
 
@@ -10,7 +12,17 @@ namespace yade {
 
 class DiskContactLoop;
 
-class PlaneShearController : public GlobalEngine {
+class PlaneShearController : public GlobalEngine, public LeanStepClient {
+	// inside a LeanStep: with the contact loop summing the stress it reads nothing of the contacts, else their objects
+	bool readsOutcomesNow(bool contactLoopSumsStress) const override { return !contactLoopSumsStress; }
+	Ran  runOnArrays(const LeanState&, bool, bool contactLoopSumsStress) override
+	{
+		if (!contactLoopSumsStress) return Ran::needsObjects;
+		if (!isActivated()) return Ran::no;
+		action(); // the cell and the contact loop's stress sums only
+		return Ran::yes;
+	}
+
 public:
 	void action() override;
 	void validate() const;
