@@ -9,8 +9,9 @@ import pytest
 from conftest import REPO, YADE
 
 
-def hang(bo):
-    proc = subprocess.run([str(YADE), '-n', '-x', str(REPO / 'examples' / 'hanging_sphere_3d.py'), f'Bo={bo}'],
+def example(name, bo):
+    """The RESULT line of examples/<name>.py at Bo_g = bo."""
+    proc = subprocess.run([str(YADE), '-n', '-x', str(REPO / 'examples' / f'{name}.py'), f'Bo={bo}'],
                           capture_output=True, text=True, timeout=600)
     line = next((l for l in proc.stdout.splitlines() if l.startswith('RESULT ')), None)
     assert proc.returncode == 0 and line, proc.stdout[-2000:] + proc.stderr[-2000:]
@@ -19,7 +20,7 @@ def hang(bo):
 
 @pytest.mark.parametrize('bo', [0.9, 0.98, 1.02, 1.1])
 def test_a_sphere_hangs_by_cohesion_if_and_only_if_the_bond_number_exceeds_one(bo):
-    r = hang(bo)
+    r = example('hanging_sphere_3d', bo)
     assert r['held'] == (bo > 1), r
     if r['held']:
         assert -0.01 < r['gap'] < 0  # still in contact, a small overlap
@@ -28,18 +29,10 @@ def test_a_sphere_hangs_by_cohesion_if_and_only_if_the_bond_number_exceeds_one(b
     assert 0.49 < r['floor_rest_height'] < 0.5  # on the box floor: overlapping it by a little, not through it
 
 
-def column(bo):
-    proc = subprocess.run([str(YADE), '-n', '-x', str(REPO / 'examples' / 'column_collapse_3d.py'), f'Bo={bo}'],
-                          capture_output=True, text=True, timeout=600)
-    line = next((l for l in proc.stdout.splitlines() if l.startswith('RESULT ')), None)
-    assert proc.returncode == 0 and line, proc.stdout[-2000:] + proc.stderr[-2000:]
-    return json.loads(line[len('RESULT '):])
-
-
 def test_a_cohesionless_column_collapses_and_a_strongly_cohesive_one_stands():
     """A 4 x 4 x 8 column of spheres on a floor: cohesionless, it spreads to one layer (spheres roll away: no rolling
     friction); at Bo_g = 100 it keeps most of its height and its footprint (measured: 6.6 of 8 d, after its gaps
     closed)."""
-    loose, bonded = column(0), column(100)
+    loose, bonded = example('column_collapse_3d', 0), example('column_collapse_3d', 100)
     assert loose['height'] < 1.5 and loose['spread'] > 5 * loose['spread0']
     assert bonded['height'] > 0.7 * bonded['height0'] and bonded['spread'] < 2 * bonded['spread0']
