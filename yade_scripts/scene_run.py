@@ -69,7 +69,6 @@ class SceneRun:
     runs_dir = 'runs'      # runs/<runs_dir>/<run_name(p)> when out= is not given
     parameters = {}
     may_differ = ()
-    state_key = 'state_every'
 
     @staticmethod
     def check(params):
@@ -112,7 +111,7 @@ class SceneRun:
         self.out = Path(p['out']).expanduser() if p['out'] else REPO / 'runs' / self.runs_dir / self.run_name(p)
         self.wall_start = time.time()
         self.run = RunDir(self.out, p, self.scene, kind_key=self.kind_key, may_differ=self.may_differ,
-                          state_every=p[self.state_key])
+                          state_every=p['state_every'])
         if os.environ.get('YADE_BATCH'):  # a yade-batch job: what it prints also goes to its run directory's run.log
             log = open(self.out / 'run.log', 'a', buffering=1)
             sys.stdout, sys.stderr = Tee(sys.stdout, log), Tee(sys.stderr, log)
