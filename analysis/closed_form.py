@@ -1,11 +1,12 @@
 """One closed form for mu*(I, eta, kappa) and nu(I, eta, kappa), fitted to every steady, homogeneous plane-shear
-point at once (issue 37). The cohesion enters twice:
+point at once (issue 37). Three parts: the cohesionless law, a step at small cohesion that stays for rigid grains,
+and an excess that depends on the cohesion and the stiffness through one number x only:
 
-    s = 1 - exp(-sqrt(eta / eta_J))                  a step at small cohesion, the same at every stiffness
-    x = eta (c_inf + A (kappa / 1e4)^-beta)          a strength that fades as the grains stiffen (c_inf: what is left)
+    s = 1 - exp(-sqrt(eta / eta_J))                  the step, the same at every stiffness
+    x = (eta / 10) (kappa / 1e4)^-alpha              the cohesion's strength at this stiffness
 
-    mu*(I, eta, kappa) = mu0 + b1 I + b2 I^2 + J s + x (1 + d I) + e x^2
-    nu(I, eta, kappa)  = nu0 - a1 I - a2 I^2 - J s - g x - g2 x^2 - h I x    (its own J, eta_J, c_inf, A, beta)
+    mu*(I, eta, kappa) = mu0 + b1 I + b2 I^2 - a (kappa / 1e4)^-1/2 + J s + C x^2 / (1 + x / x_s) (1 + d I)
+    nu(I, eta, kappa)  = nu0 - a1 I - a2 I^2 - J s - G x^q (1 + h I)          (its own J, eta_J, alpha)
 
 Why the step: Coulomb acts on the elastic part kn h of the normal force, and at a normal force N the elastic part is
 (sqrt(Nc) + sqrt(Nc + N))^2 whatever kn, so a little cohesion raises each contact's friction bound by about
@@ -13,13 +14,18 @@ Why the step: Coulomb acts on the elastic part kn h of the normal force, and at 
 at kappa = 1e5, I = 0.1: 60 % of the ~0.047 step by eta = 0.2, all of it by 0.5; cohesionless grains of contact
 friction 4 give 85 % of it: results/campaign.md). The square root is the contact's.
 
-Weighted least squares on the points' errors; c_inf is bounded at 0 from below (a negative rigid-limit cohesion
-would make cohesive grains less frictional than cohesionless ones), eta_J at ETA_J_MIN (below the smallest eta
-measured the step's width is not known). The parameters' covariance is scaled by chi2/dof where that exceeds 1 (the
-form misses the points by more than their errors); the prediction's error adds, in quadrature, the model's own error:
-the relative rms of the leave-one-out predictions. Points held out of the fit (HELD_OUT: the stiffnesses between the
-grid's) are predicted and reported. Written into law.json ('closed_form') by analysis.law; analysis.predict reads it
-from there.
+Why x: a bond's energy is the depth of its well, ~ Nc^2 / kn, and against the confinement's P d^2 that is
+eta^2 / kappa, so x would go as eta / sqrt(kappa) (alpha = 1/2); the fit leaves alpha free and finds 0.40 for mu*.
+The excess over the step grows as x^2 while bonds are rare and as x once they percolate (x_s); the points collapse on
+it from kappa = 1e4 to 1e7 (results/campaign.md). So the rigid limit (x -> 0 at fixed eta) is the cohesionless law
+plus the step, which is what the kappa = 1e7 points say; the form has no separate rigid-limit cohesion.
+
+Weighted least squares on the points' errors; eta_J is bounded at ETA_J_MIN (below the smallest eta measured the
+step's width is not known), alpha, x_s and q above 0. The parameters' covariance is scaled by chi2/dof where that
+exceeds 1 (the form misses the points by more than their errors); the prediction's error adds, in quadrature, the
+model's own error: the relative rms of the leave-one-out predictions. Points held out of the fit (HELD_OUT: the
+stiffnesses between the grid's) are predicted and reported. Written into law.json ('closed_form') by analysis.law;
+analysis.predict reads it from there.
 """
 import numpy as np
 from scipy.optimize import least_squares
@@ -31,8 +37,8 @@ MIN_DOF = 6  # points beyond the parameters, at least, for a fit and its leave-o
 ETA_J_MIN = 0.01
 
 
-def strength(eta, kappa, c_inf, A, beta):
-    return eta * (c_inf + A * (kappa / KAPPA_REF) ** (-beta))
+def strength(eta, kappa, alpha):
+    return np.asarray(eta, dtype=float) / 10 * (np.asarray(kappa, dtype=float) / KAPPA_REF) ** (-alpha)
 
 
 def step(eta, eta_J):
@@ -40,28 +46,30 @@ def step(eta, eta_J):
 
 
 def mu_model(p, I, eta, kappa):
-    mu0, b1, b2, c_inf, A, beta, d, e, J, eta_J = p
-    x = strength(eta, kappa, c_inf, A, beta)
-    return mu0 + b1 * I + b2 * I * I + J * step(eta, eta_J) + x * (1 + d * I) + e * x * x
+    mu0, b1, b2, a, J, eta_J, C, alpha, x_s, d = p
+    x = strength(eta, kappa, alpha)
+    softness = a * (np.asarray(kappa, dtype=float) / KAPPA_REF) ** -0.5
+    return mu0 + b1 * I + b2 * I * I - softness + J * step(eta, eta_J) + C * x * x / (1 + x / x_s) * (1 + d * I)
 
 
 def nu_model(p, I, eta, kappa):
-    nu0, a1, a2, c_inf, A, beta, g, g2, h, J, eta_J = p
-    x = strength(eta, kappa, c_inf, A, beta)
-    return nu0 - a1 * I - a2 * I * I - J * step(eta, eta_J) - g * x - g2 * x * x - h * I * x
+    nu0, a1, a2, J, eta_J, alpha, G, h, q = p
+    x = strength(eta, kappa, alpha)
+    return nu0 - a1 * I - a2 * I * I - J * step(eta, eta_J) - G * x ** q * (1 + h * I)
 
 
+TINY = 1e-3
 MODELS = {
-    'mu': {'f': mu_model, 'names': ['mu0', 'b1', 'b2', 'c_inf', 'A', 'beta', 'd', 'e', 'J', 'eta_J'],
-           'start': [0.27, 1.4, -1.6, 0.001, 0.025, 0.3, 1.0, 0.6, 0.03, 0.3],
-           'lower': [-np.inf, -np.inf, -np.inf, 0, -np.inf, 0, -np.inf, -np.inf, -np.inf, ETA_J_MIN],
-           'form': 'mu0 + b1 I + b2 I^2 + J s + x (1 + d I) + e x^2, s = 1 - exp(-sqrt(eta/eta_J)), '
-                   'x = eta (c_inf + A (kappa/1e4)^-beta)'},
-    'nu': {'f': nu_model, 'names': ['nu0', 'a1', 'a2', 'c_inf', 'A', 'beta', 'g', 'g2', 'h', 'J', 'eta_J'],
-           'start': [0.78, 0.23, 0.0, 0.001, 0.024, 0.4, 0.4, -0.3, -0.1, 0.03, 0.3],
-           'lower': [-np.inf, -np.inf, -np.inf, 0, -np.inf, 0, -np.inf, -np.inf, -np.inf, -np.inf, ETA_J_MIN],
-           'form': 'nu0 - a1 I - a2 I^2 - J s - g x - g2 x^2 - h I x, s = 1 - exp(-sqrt(eta/eta_J)), '
-                   'x = eta (c_inf + A (kappa/1e4)^-beta)'},
+    'mu': {'f': mu_model, 'names': ['mu0', 'b1', 'b2', 'a', 'J', 'eta_J', 'C', 'alpha', 'x_s', 'd'],
+           'start': [0.27, 1.4, -1.6, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0],
+           'lower': [-np.inf, -np.inf, -np.inf, -np.inf, -np.inf, ETA_J_MIN, -np.inf, 0, TINY, -np.inf],
+           'form': 'mu0 + b1 I + b2 I^2 - a (kappa/1e4)^-1/2 + J s + C x^2 / (1 + x/x_s) (1 + d I), '
+                   's = 1 - exp(-sqrt(eta/eta_J)), x = (eta/10) (kappa/1e4)^-alpha'},
+    'nu': {'f': nu_model, 'names': ['nu0', 'a1', 'a2', 'J', 'eta_J', 'alpha', 'G', 'h', 'q'],
+           'start': [0.81, 0.28, 0.09, 0.027, 0.17, 0.46, 0.09, -1.2, 0.6],
+           'lower': [-np.inf, -np.inf, -np.inf, -np.inf, ETA_J_MIN, 0, -np.inf, -np.inf, TINY],
+           'form': 'nu0 - a1 I - a2 I^2 - J s - G x^q (1 + h I), s = 1 - exp(-sqrt(eta/eta_J)), '
+                   'x = (eta/10) (kappa/1e4)^-alpha'},
 }
 
 

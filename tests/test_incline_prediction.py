@@ -9,7 +9,7 @@ import pytest
 from analysis.closed_form import mu_model
 from analysis.incline_prediction import boundary_reach, local_I, predicted_profile, stopping_angle
 
-LAW = {'mu': {'params': [0.27, 1.4, -1.5, 0.002, 0.022, 0.35, 1.0, 0.7, 0.035, 0.3]}}
+LAW = {'mu': {'params': [0.27, 1.4, -1.5, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0]}}
 
 
 def layer(bo, theta, H=30, kn=2.8e5):

@@ -10,8 +10,8 @@ import pytest
 from analysis.closed_form import HELD_OUT_KAPPAS, closed_form, evaluate, mu_model, nu_model
 from conftest import REPO
 
-TRUE_MU = [0.27, 1.4, -1.5, 0.002, 0.022, 0.35, 1.0, 0.7, 0.035, 0.3]
-TRUE_NU = [0.80, 0.25, 0.0, 0.001, 0.024, 0.4, 0.4, -0.3, -0.1, 0.03, 0.5]
+TRUE_MU = [0.27, 1.4, -1.5, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0]
+TRUE_NU = [0.81, 0.28, 0.09, 0.027, 0.17, 0.46, 0.09, -1.2, 0.6]
 
 
 def synthetic_rows(rng, rel_err=0.01):
