@@ -36,6 +36,8 @@ SCENE_CASES = [
     (SHEAR, 'mu=-1', 'mu = -1'),
     (SHEAR, 'kt_over_kn=-0.1', 'kt_over_kn = -0.1'),
     (SHEAR, 'gp=0', 'gp = 0'),
+    (SHEAR, 'gp=0.5', 'gp must be at least 0.7'),
+    (SHEAR, 'e=0.001', 'gp must be at least 1.1'),
     (SHEAR, 'dt_fraction=0.6', 'dt_fraction = 0.6'),
     (SHEAR, 'dt_fraction=1/0', 'dt_fraction = '),
     (SHEAR, 'verlet=0.6', 'verlet = 0.6'),

@@ -115,7 +115,7 @@ class PlaneShear(SceneRun):
         else:
             failed(self.out, UnstableRun(f't = {O.time:.0f} of the compression', f'the stress did not settle at P '
                                          f'({s[0, 0]:.3f}, {s[1, 1]:.3f} P, kinetic {kinetic:.2g} P: settled below 1e-2)',
-                                         'lower dt_fraction or raise kappa'))
+                                         'lower dt_fraction, raise kappa or raise gp'))
 
     def stiffen(self, kn, ctrl, smallest):
         """The contacts made stiffer (kn, kt, and each pair's damping, which follows kn), the time step and the

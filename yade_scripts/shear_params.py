@@ -3,11 +3,17 @@ import json
 import math
 from pathlib import Path
 
+from common.collision import damping_ratio
 from common.run_io import verify_state
 from common.steady import MIN_BLOCKS
 from scene_params import MAX_OVERLAP, check_ranges
 
 MIN_CELL_SIDE = 3.0  # d: a periodic cell's side must exceed twice a disk's box (YADE's collider)
+# The height rule is explicit and the contacts' viscous forces answer the cell's own strain rate at once, so below a
+# gain proportional to the damping the wall's rate flips sign every step and the stress never settles. Measured at
+# n = 200, kappa = 1e4 (compression): unstable at gp = 0.6, 0.8, 1.0 and stable at 0.65, 0.9, 1.2 for e = 0.1, 0.01,
+# 0.001, i.e. at about 1.1 times the damping ratio (results/campaign.md); 1.2 refuses every unstable case measured.
+GP_PER_DAMPING_RATIO = 1.2
 
 
 def force_free_overlap(full):
@@ -99,6 +105,10 @@ def check(params):
         raise ValueError(f"plane shear: kappa = {full['kappa']:g} with eta = {full['eta']:g}: the force-free overlap of a "
                          f"cohesive contact, 4 eta d / kappa = {force_free_overlap(full):.3g} d, is beyond the "
                          f"{MAX_OVERLAP} d of nearly rigid grains; kappa must be above {4 * full['eta'] / MAX_OVERLAP:g}")
+    least_gp = GP_PER_DAMPING_RATIO * damping_ratio(full['e'])
+    if full['gp'] < least_gp:
+        raise ValueError(f"plane shear: gp = {full['gp']:g} with e = {full['e']:g}: the height rule is unstable below about "
+                         f"1.1 times the contacts' damping ratio ({damping_ratio(full['e']):.3g}); gp must be at least {least_gp:.2g}")
     for k in ('n', 'seed', 'max_steps'):
         full[k] = int(full[k])
     if full['start_from']:
