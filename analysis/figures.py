@@ -7,6 +7,8 @@ fig2b_law_params    mu_s*(eta) and b(eta) with their standard errors
 fig2cf_mu_of_eta    mu* against eta at I = 0.01, 0.025, 0.05, 0.1: the plane-shear law against the incline layers
 fig3_incline        velocity v(y) and inertial number I(y) profiles for each Bo_g and slope
 nu_z_of_I           solid fraction and coordination number against I, per eta
+law_on_x            the closed form's cohesive excess (mu* and nu less the cohesionless law and the step) against
+                    x = (eta/10)(kappa/1e4)^-alpha, the points with the form's curve at three I
 """
 import argparse
 import itertools
@@ -233,6 +235,52 @@ def fig3(incline, out_dir, ramp_slopes=2):
     return save(fig, out_dir, 'fig3_incline')
 
 
+LAW_ON_X_I = (0.025, 0.1, 0.2)
+
+
+def law_on_x(points_csv, law_path, out_dir):
+    """The measured excess of every cohesive point (steady, homogeneous) over the closed form's cohesionless part and
+    step, against the form's x, beside the form's excess at LAW_ON_X_I; mu* and nu (analysis.closed_form)."""
+    import csv
+    from analysis.closed_form import MODELS, strength
+    form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
+    if 'mu' not in form:
+        return None
+    with open(points_csv) as f:
+        rows = [{k: float(v) for k, v in r.items() if k != 'dir' and k != 'stop_reason'} for r in csv.DictReader(f)]
+    rows = [r for r in rows if r['steady'] and r['homogeneous'] and r['eta'] > 0]
+    kappas = sorted({r['kappa'] for r in rows})
+    col = dict(zip(kappas, plt.get_cmap('viridis')(np.linspace(0, 0.9, len(kappas)))))
+    marks = dict(zip(sorted({r['I'] for r in rows}), 'vs<o^D>p'))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    for ax, q in zip(axes, ('mu', 'nu')):
+        p = dict(zip(MODELS[q]['names'], form[q]['params']))
+        f = MODELS[q]['f']
+
+        def excess(I, eta, kappa):  # the form's term in x (analysis.closed_form's mu_model and nu_model)
+            x = strength(eta, kappa, p['alpha'])
+            if q == 'mu':
+                return p['C'] * x * x / (1 + x / p['x_s']) * (1 + p['d'] * I)
+            return p['G'] * x ** p['q'] * (1 + p['h'] * I)
+        sign = 1 if q == 'mu' else -1
+        for r in rows:
+            x = float(strength(r['eta'], r['kappa'], p['alpha']))
+            measured = sign * (r[q] - f(form[q]['params'], r['I'], r['eta'], r['kappa'])) + excess(r['I'], r['eta'], r['kappa'])
+            ax.errorbar(x, measured, r[q + '_err'], ls='', marker=marks[r['I']], ms=4, color=col[r['kappa']])
+        xs = np.logspace(-2.5, 1, 100)
+        for I, ls in zip(LAW_ON_X_I, (':', '-', '--')):
+            ax.plot(xs, excess(I, 10 * xs, 1e4), 'k', ls=ls, lw=1, label=f'form, I = {I:g}')
+        ax.set_xscale('log')
+        ax.set_yscale('log')
+        ax.set_ylim(1e-3, 3)
+        ax.set_xlabel('x = (η/10)(κ/1e4)^−α' + f"  (α = {p['alpha']:.2f})")
+        ax.set_ylabel('μ* − cohesionless − step' if q == 'mu' else 'cohesionless − step − ν')
+    for k in kappas:
+        axes[0].plot([], [], 'o', color=col[k], label=f'κ = {k:g}')
+    axes[0].legend(fontsize=7, ncol=2)
+    return save(fig, out_dir, 'law_on_x')
+
+
 def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf, law=None, collapse=None, points_csv=None):
     """law, collapse, points_csv: law.json, collapse.json and points.csv of the same runs, read rather than fitted again
     (with all three the runs' series are not read at all)."""
@@ -242,6 +290,8 @@ def all_figures(shear_dir, incline_dirs, out_dir, I_max=np.inf, law=None, collap
     def pick(quantity, select=None):
         return read_points(points_csv, quantity, select) if points_csv else points(runs, quantity, select)
     made = [fig2a(pick, out_dir, I_max), nu_z(pick, out_dir)]
+    if law and points_csv and law_on_x(points_csv, law, out_dir):
+        made.append(Path(out_dir) / 'law_on_x.png')
     if table:
         made.append(fig2b(table, out_dir))
     incline = load_incline([d for d in incline_dirs if Path(d).exists()])

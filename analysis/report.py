@@ -19,6 +19,8 @@ from analysis.law import combine_replicas, kappa, law_table, load_runs, point_ro
 from common.run_io import atomic_write_text, read_csv, series_file
 
 FIGURES = [('fig2a_mu_of_I', 'μ*(I) per η, with the fitted law (paper, Fig. 2a)'),
+           ('law_on_x', "the closed form's cohesive excess against x = (η/10)(κ/1e4)^−α: every cohesive point, and the "
+                        'form at I = 0.025, 0.1, 0.2 (μ* left, ν right)'),
            ('rigid_limit', 'μ* against (κ/1e4)^−β per η and I, with the saturating fit and μ*∞ (open squares)'),
            ('fig2b_law_params', 'μs*(η) and b(η) (paper, Fig. 2b)'),
            ('fig2cf_mu_of_eta', 'μ*(η) at fixed I: plane-shear law against incline layers (paper, Fig. 2c–f)'),
