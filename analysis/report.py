@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.closed_form import MODELS
+from analysis.closed_form import MODELS, evaluate
 from analysis.figures import load_incline
 from common.homogeneity import read_profiles, windowed_index
 from common.incline_profiles import stopped_at
@@ -347,6 +347,9 @@ def incline_against_law_lines(runs, incline, I_max, kappa=1e4, law=None, collaps
     return lines
 
 
+RIGID_KAPPA, RIGID_I = 1e30, (0.025, 0.1, 0.2)  # kappa standing for infinity in the closed form's rigid limit
+
+
 def closed_form_section(law_path):
     """The law as one closed form, read from law.json (analysis.closed_form): the form, its parameters, the fit's
     quality and the held-out predictions."""
@@ -365,9 +368,15 @@ def closed_form_section(law_path):
                            for n, v, e, lo in zip(f['names'], f['params'], err, lower))
         lines += [f"- {name} = {f['form']}: {params}; {f['points']} points, χ²/dof = {f['chi2_per_dof']:.1f}, "
                   f"leave-one-out error {100 * f['loo_rel_rms']:.1f} % rms ({100 * f['loo_rel_max']:.1f} % at most)."]
+    def limit(q, I, eta):
+        return '{:.3f} ± {:.3f}'.format(*evaluate(form[q], q, I, eta, RIGID_KAPPA))
+    rigid = ['', 'Its rigid limit, κ → ∞ (x → 0): the cohesionless law, plus the step where η > 0 (the same at every η well '
+             'above η_J):', '', '| I | μ*∞, η = 0 | μ*∞, η > 0 | ν∞, η = 0 | ν∞, η > 0 |', '|---|---|---|---|---|']
+    rigid += [f"| {I:g} | {limit('mu', I, 0.0)} | {limit('mu', I, 10.0)} | {limit('nu', I, 0.0)} | {limit('nu', I, 10.0)} |"
+              for I in RIGID_I]
     d = form['domain']
     lines += [f"- Measured domain: I in [{d['I'][0]:g}, {d['I'][1]:g}], η in [{d['eta'][0]:g}, {d['eta'][1]:g}], κ in "
-              f"[{d['kappa'][0]:g}, {d['kappa'][1]:g}]; runs banded at 4η/κ ≥ {d['banded_above_4eta_over_kappa']}.", '']
+              f"[{d['kappa'][0]:g}, {d['kappa'][1]:g}]; runs banded at 4η/κ ≥ {d['banded_above_4eta_over_kappa']}."] + rigid + ['']
     if form.get('held_out'):
         lines += ['Held out of the fit and predicted:', '', '| κ | η | I | μ* measured | μ* predicted | z | ν measured | ν predicted | z |',
                   '|---|---|---|---|---|---|---|---|---|']
