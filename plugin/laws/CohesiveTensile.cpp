@@ -16,7 +16,7 @@ YADE_PLUGIN((CohesiveTensileMat)(CohesiveTensilePhys)(Ip2_CohesiveTensileMat_Coh
 void CohesiveTensileMat::validate() const
 {
 	auto require = [](bool ok, const char* name, Real value, const char* range) {
-		cohesive_tensile::require_range(ok, "CohesiveTensileMat", name, value, range);
+		checks::require_range(ok, "CohesiveTensileMat", name, value, range);
 	};
 	// Written as !(x <op> bound) where NaN must fail too.
 	require(kn > 0 && std::isfinite(kn), "kn", kn, "finite and > 0");

@@ -1,6 +1,6 @@
 #include "HookeHistory.hpp"
 #include "collision_mass.hpp"
-#include "cohesive_tensile_kernel.h"
+#include "reduced_mass.h"
 #include "require_range.h"
 
 #include <core/Scene.hpp>
@@ -13,7 +13,7 @@ YADE_PLUGIN((HookeHistoryMat)(HookeHistoryPhys)(Ip2_HookeHistoryMat_HookeHistory
 void HookeHistoryMat::validate() const
 {
 	auto require = [](bool ok, const char* name, Real value, const char* range) {
-		cohesive_tensile::require_range(ok, "HookeHistoryMat", name, value, range);
+		checks::require_range(ok, "HookeHistoryMat", name, value, range);
 	};
 	require(kn > 0 && std::isfinite(kn), "kn", kn, "finite and > 0");
 	require(kt >= 0 && std::isfinite(kt), "kt", kt, "finite and >= 0");
@@ -27,7 +27,7 @@ HookeHistoryPhys::Constants HookeHistoryPhys::constantsBetween(const HookeHistor
 {
 	const bool   same = &a == &b;
 	const auto   harmonic = [same](double x, double y) { return same ? x : (x + y > 0 ? 2 * x * y / (x + y) : 0.0); };
-	const double meff = cohesive_tensile::reduced_mass(m1, m2); // NaN for two fixed bodies: no damping needed
+	const double meff = contact::reduced_mass(m1, m2); // NaN for two fixed bodies: no damping needed
 	const double gn = same ? a.gammaN : 0.5 * (a.gammaN + b.gammaN), gt = same ? a.gammaT : 0.5 * (a.gammaT + b.gammaT);
 	return Constants { harmonic(a.kn, b.kn), harmonic(a.kt, b.kt), std::isnan(meff) ? 0.0 : hooke_history::damping(meff, gn),
 		           std::isnan(meff) ? 0.0 : hooke_history::damping(meff, gt), math::min(a.frictionCoeff, b.frictionCoeff) };

@@ -10,20 +10,13 @@
 
 #include <cmath>
 
+#include "reduced_mass.h"
+
 namespace cohesive_tensile {
 
 constexpr double pi = 3.14159265358979323846;
 
-// Reduced mass of a pair; a non-positive or infinite mass stands for a fixed body (infinite mass).
-inline double reduced_mass(double m1, double m2)
-{
-	const bool fixed1 = !(m1 > 0) || std::isinf(m1);
-	const bool fixed2 = !(m2 > 0) || std::isinf(m2);
-	if (fixed1 && fixed2) return std::nan("");
-	if (fixed1) return m2;
-	if (fixed2) return m1;
-	return m1 * m2 / (m1 + m2);
-}
+using contact::reduced_mass; // (reduced_mass.h: shared by every law)
 
 // Viscous coefficient giving restitution e in a binary cohesionless collision of reduced mass m*:
 // the overlap obeys m* h'' + zeta h' + kn h = 0 until h returns to 0, so

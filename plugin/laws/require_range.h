@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace cohesive_tensile {
+namespace checks {
 
 inline void require_range(bool ok, const char* owner, const char* name, double value, const char* range)
 {
@@ -14,4 +14,4 @@ inline void require_range(bool ok, const char* owner, const char* name, double v
 	throw std::invalid_argument(msg.str()); // ValueError in Python
 }
 
-} // namespace cohesive_tensile
+} // namespace checks

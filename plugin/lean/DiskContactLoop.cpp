@@ -10,7 +10,7 @@ YADE_PLUGIN((DiskContactLoop));
 
 void DiskContactLoop::validate() const
 {
-	cohesive_tensile::require_range(reorderPeriod >= 0, "DiskContactLoop", "reorderPeriod", double(reorderPeriod), ">= 0 (0: the ids' order)");
+	checks::require_range(reorderPeriod >= 0, "DiskContactLoop", "reorderPeriod", double(reorderPeriod), ">= 0 (0: the ids' order)");
 }
 
 void DiskContactLoop::action()

@@ -13,9 +13,9 @@ YADE_PLUGIN((SpatiallyOrderedCollider));
 
 void SpatiallyOrderedCollider::checkParameters() const
 {
-	cohesive_tensile::require_range(sortPeriod >= 0, "SpatiallyOrderedCollider", "sortPeriod", double(sortPeriod), ">= 0 (0: never sort)");
-	cohesive_tensile::require_range(minInteractions >= 0, "SpatiallyOrderedCollider", "minInteractions", double(minInteractions), ">= 0");
-	cohesive_tensile::require_range(stripHeight >= 0 && std::isfinite(stripHeight), "SpatiallyOrderedCollider", "stripHeight", double(stripHeight),
+	checks::require_range(sortPeriod >= 0, "SpatiallyOrderedCollider", "sortPeriod", double(sortPeriod), ">= 0 (0: never sort)");
+	checks::require_range(minInteractions >= 0, "SpatiallyOrderedCollider", "minInteractions", double(minInteractions), ">= 0");
+	checks::require_range(stripHeight >= 0 && std::isfinite(stripHeight), "SpatiallyOrderedCollider", "stripHeight", double(stripHeight),
 	                                "finite and >= 0 (0: from the boxes)");
 }
 

@@ -12,9 +12,9 @@ YADE_PLUGIN((LayerStressIntegrator));
 
 void LayerStressIntegrator::validate() const
 {
-	cohesive_tensile::require_range(thickness > 0 && std::isfinite(thickness), "LayerStressIntegrator", "thickness", thickness, "finite and > 0");
-	cohesive_tensile::require_range(layers >= 1, "LayerStressIntegrator", "layers", layers, ">= 1");
-	cohesive_tensile::require_range(every >= 1, "LayerStressIntegrator", "every", every, ">= 1");
+	checks::require_range(thickness > 0 && std::isfinite(thickness), "LayerStressIntegrator", "thickness", thickness, "finite and > 0");
+	checks::require_range(layers >= 1, "LayerStressIntegrator", "layers", layers, ">= 1");
+	checks::require_range(every >= 1, "LayerStressIntegrator", "every", every, ">= 1");
 }
 
 // One sample: bodies(visit) calls visit(id, x, y, dynamic, mass, vx, vy) for each body, contacts(visit) calls

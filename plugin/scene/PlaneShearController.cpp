@@ -17,7 +17,7 @@ YADE_PLUGIN((PlaneShearController));
 void PlaneShearController::validate() const
 {
 	auto require = [](bool ok, const char* name, Real value, const char* range) {
-		cohesive_tensile::require_range(ok, "PlaneShearController", name, value, range);
+		checks::require_range(ok, "PlaneShearController", name, value, range);
 	};
 	require(shearRate >= 0 && std::isfinite(shearRate), "shearRate", shearRate, "finite and >= 0");
 	require(pressure > 0 && std::isfinite(pressure), "pressure", pressure, "finite and > 0");
