@@ -135,9 +135,24 @@ def domain_of(points):
             'eta_least_cohesive': float(eta[eta > 0].min()) if np.any(eta > 0) else None}
 
 
+def predictions(form, rows):
+    """The fitted forms' predictions of rows (points.csv rows), with each one's z in combined errors."""
+    out = []
+    for r in rows:
+        I, eta, kappa = float(r['I']), float(r['eta']), float(r['kappa'])
+        entry = {'I': I, 'eta': eta, 'kappa': kappa}
+        for q in ('mu', 'nu'):
+            v, e = evaluate(form[q], q, I, eta, kappa)
+            entry.update({q: float(r[q]), q + '_err': float(r[q + '_err']), q + '_predicted': v, q + '_predicted_err': e,
+                          q + '_z': (v - float(r[q])) / float(np.hypot(e, float(r[q + '_err'])))})
+        out.append(entry)
+    return out
+
+
 def closed_form(rows):
     """From points.csv rows (steady and homogeneous ones fitted; HELD_OUT_KAPPAS held out): the closed forms of mu*
-    and nu, their domain, the banding limit and the held-out predictions."""
+    and nu, their domain, the banding limit, the held-out predictions, and the test of the form's reach in kappa:
+    fitted again without the stiffest kappa, its predictions there ('stiffest_predicted')."""
     usable = [r for r in rows if int(r['steady']) and int(r['homogeneous'])]
     held = [r for r in usable if any(abs(float(r['kappa']) / k - 1) < 1e-6 for k in HELD_OUT_KAPPAS)]
     fitted = [r for r in usable if r not in held]
@@ -147,13 +162,11 @@ def closed_form(rows):
     out = {'mu': fit(fitted, 'mu'), 'nu': fit(fitted, 'nu'), 'domain': domain_of(fitted)}
     banded = [4 * float(r['eta']) / float(r['kappa']) for r in rows if not int(r['homogeneous'])]
     out['domain']['banded_above_4eta_over_kappa'] = min(banded) if banded else None
-    out['held_out'] = []
-    for r in held:
-        I, eta, kappa = float(r['I']), float(r['eta']), float(r['kappa'])
-        entry = {'I': I, 'eta': eta, 'kappa': kappa}
-        for q in ('mu', 'nu'):
-            v, e = evaluate(out[q], q, I, eta, kappa)
-            entry.update({q: float(r[q]), q + '_err': float(r[q + '_err']), q + '_predicted': v, q + '_predicted_err': e,
-                          q + '_z': (v - float(r[q])) / float(np.hypot(e, float(r[q + '_err'])))})
-        out['held_out'].append(entry)
+    out['held_out'] = predictions(out, held)
+    stiffest = max(float(r['kappa']) for r in fitted)
+    softer = [r for r in fitted if float(r['kappa']) < stiffest]
+    if len(softer) >= least and len({float(r['kappa']) for r in softer}) >= 3:
+        without = {'mu': fit(softer, 'mu'), 'nu': fit(softer, 'nu')}
+        out['stiffest_predicted'] = {'kappa': stiffest,
+                                     'points': predictions(without, [r for r in fitted if float(r['kappa']) == stiffest])}
     return out

@@ -377,12 +377,17 @@ def closed_form_section(law_path):
     d = form['domain']
     lines += [f"- Measured domain: I in [{d['I'][0]:g}, {d['I'][1]:g}], η in [{d['eta'][0]:g}, {d['eta'][1]:g}], κ in "
               f"[{d['kappa'][0]:g}, {d['kappa'][1]:g}]; runs banded at 4η/κ ≥ {d['banded_above_4eta_over_kappa']}."] + rigid + ['']
-    if form.get('held_out'):
-        lines += ['Held out of the fit and predicted:', '', '| κ | η | I | μ* measured | μ* predicted | z | ν measured | ν predicted | z |',
+    stiffest = form.get('stiffest_predicted') or {}
+    for title, entries in (('Held out of the fit and predicted:', form.get('held_out')),
+                           (f"The form's reach in κ: fitted again without κ = {stiffest.get('kappa', 0):g}, and predicted there:",
+                            stiffest.get('points'))):
+        if not entries:
+            continue
+        lines += [title, '', '| κ | η | I | μ* measured | μ* predicted | z | ν measured | ν predicted | z |',
                   '|---|---|---|---|---|---|---|---|---|']
         lines += [f"| {h['kappa']:g} | {h['eta']:g} | {h['I']:g} | {h['mu']:.4f} ± {h['mu_err']:.4f} | {h['mu_predicted']:.4f} ± "
                   f"{h['mu_predicted_err']:.4f} | {h['mu_z']:+.1f} | {h['nu']:.4f} | {h['nu_predicted']:.4f} ± {h['nu_predicted_err']:.4f} | "
-                  f"{h['nu_z']:+.1f} |" for h in form['held_out']]
+                  f"{h['nu_z']:+.1f} |" for h in entries]
         lines.append('')
     return lines
 

@@ -48,6 +48,12 @@ def test_held_out_stiffnesses_are_predicted_within_their_errors(law):
     assert len(z) >= 5 and np.sqrt(np.mean(z ** 2)) < 2 and np.all(np.abs(z) < 4), z
 
 
+def test_the_stiffest_kappa_is_predicted_by_a_fit_without_it(law):
+    stiffest = law['stiffest_predicted']
+    z = np.array([h['mu_z'] for h in stiffest['points']] + [h['nu_z'] for h in stiffest['points']])
+    assert stiffest['kappa'] == 1e6 and len(z) >= 10 and np.all(np.abs(z) < 4) and np.sqrt(np.mean(z ** 2)) < 2, z
+
+
 def test_the_prediction_error_covers_the_true_law_between_the_points(law):
     misses = []
     for I, eta, kappa in [(0.07, 20, 3e5), (0.15, 40, 2e6 / 3), (0.03, 3, 5e4)]:
