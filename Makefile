@@ -24,6 +24,7 @@ help:
 	@echo "make law          fits mu*(I) = mu_s* + b I and nu(I) = nu_max - a I per eta: RESULTS/law.json, law.csv"
 	@echo "make figures      the paper's Fig. 2 and 3 and nu, z against I, in RESULTS/figures (PNG and PDF)"
 	@echo "make report       RESULTS/report.md: the law, how it was obtained, the figures (runs what is missing)"
+	@echo "make outputs      the law, figures and report remade from the runs present in RESULTS, starting none"
 	@echo "make campaign     every run of the campaign (shear, incline, ramps), then the law, figures and report (make -j 2; hours)"
 	@echo "make campaign-runs the runs alone, incline and shear in turn (what a long background campaign runs)"
 	@echo "make check-vars   check every campaign variable (and *_OPTS) before anything runs"
@@ -220,7 +221,7 @@ RAMP_RUNS := $(foreach r,$(RAMP_RATE),$(foreach p,$(RAMP),$(INCLINE_DIR)/ramp_$(
 ALL_RUNS := $(SHEAR_RUNS) $(INCLINE_RUNS) $(RAMP_RUNS)
 progress = @$(PYTHON) -m campaign.progress --just $@ $(RESULTS) $(1)
 
-.PHONY: shear incline ramps runs law figures report campaign campaign-runs quick shear-table collect status bad-input-table
+.PHONY: shear incline ramps runs law figures report outputs campaign campaign-runs quick shear-table collect status bad-input-table
 failures = @$(PYTHON) -m campaign.progress --fail-if-failed $(RESULTS) $(1)
 shear: $(SHEAR_RUNS)
 	$(call failures,$(SHEAR_RUNS))
@@ -308,21 +309,38 @@ shear-table:
 # analysis: the law table, the figures, the report; each remade when a run it reads is newer
 # the linear law is fitted up to LAW_I_MAX: above I ~ 0.2 mu* bends below the line (measured, eta = 0)
 LAW_I_MAX ?= 0.2
+# the analysis recipes, once: the targets below remake them when a run is newer; `outputs` remakes them from the runs
+# present, starting none (a committed tree such as results/campaign with points still missing)
+define law_recipe
+	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $(RESULTS)/law.json --csv $(RESULTS)/law.csv --points $(RESULTS)/points.csv --I-max $(LAW_I_MAX)
+endef
+define figures_recipe
+	$(PYTHON) -m analysis.collapse $(SHEAR_DIR) --out $(RESULTS)/collapse.json --figure $(RESULTS)/figures
+	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(RESULTS)/figures --I-max $(LAW_I_MAX) \
+	  --law $(RESULTS)/law.json --collapse $(RESULTS)/collapse.json --points $(RESULTS)/points.csv
+	$(PYTHON) -m analysis.incline_prediction --law $(RESULTS)/law.json --incline $(INCLINE_DIR) --out $(RESULTS)/incline_prediction.json --figure $(RESULTS)/figures
+	$(PYTHON) -m analysis.snapshots bands $(SHEAR_DIR) $(RESULTS)/figures
+	$(PYTHON) -m analysis.rigid_limit $(RESULTS)/points.csv --out $(RESULTS)/rigid_limit.json --figure $(RESULTS)/figures
+	touch $(RESULTS)/figures/.done
+endef
+define report_recipe
+	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(RESULTS)/report.md --I-max $(LAW_I_MAX) \
+	  --grid "$(SHEAR_POINTS)"
+endef
+
 $(RESULTS)/law.json: $(SHEAR_RUNS)
-	$(PYTHON) -m analysis.law $(SHEAR_DIR) --out $@ --csv $(RESULTS)/law.csv --points $(RESULTS)/points.csv --I-max $(LAW_I_MAX)
+	$(law_recipe)
 
 $(RESULTS)/figures/.done: $(RESULTS)/law.json $(INCLINE_RUNS) $(RAMP_RUNS)
-	$(PYTHON) -m analysis.collapse $(SHEAR_DIR) --out $(RESULTS)/collapse.json --figure $(@D)
-	$(PYTHON) -m analysis.figures --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $(@D) --I-max $(LAW_I_MAX) \
-	  --law $(RESULTS)/law.json --collapse $(RESULTS)/collapse.json --points $(RESULTS)/points.csv
-	$(PYTHON) -m analysis.incline_prediction --law $(RESULTS)/law.json --incline $(INCLINE_DIR) --out $(RESULTS)/incline_prediction.json --figure $(@D)
-	$(PYTHON) -m analysis.snapshots bands $(SHEAR_DIR) $(@D)
-	$(PYTHON) -m analysis.rigid_limit $(RESULTS)/points.csv --out $(RESULTS)/rigid_limit.json --figure $(@D)
-	touch $@
+	$(figures_recipe)
 
 $(RESULTS)/report.md: $(RESULTS)/figures/.done
-	$(PYTHON) -m analysis.report --results $(RESULTS) --shear $(SHEAR_DIR) --incline $(INCLINE_DIR) --out $@ --I-max $(LAW_I_MAX) \
-	  --grid "$(SHEAR_POINTS)"
+	$(report_recipe)
+
+outputs:
+	$(law_recipe)
+	$(figures_recipe)
+	$(report_recipe)
 
 law: $(RESULTS)/law.json
 figures: $(RESULTS)/figures/.done
