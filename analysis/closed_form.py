@@ -45,27 +45,38 @@ def step(eta, eta_J):
     return 1 - np.exp(-np.sqrt(np.asarray(eta, dtype=float) / eta_J))
 
 
-def mu_model(p, I, eta, kappa):
+def mu_excess(p, I, eta, kappa):
+    """mu*'s cohesive excess over the cohesionless law and the step: its term in x."""
     mu0, b1, b2, a, J, eta_J, C, alpha, x_s, d = p
     x = strength(eta, kappa, alpha)
+    return C * x * x / (1 + x / x_s) * (1 + d * I)
+
+
+def mu_model(p, I, eta, kappa):
+    mu0, b1, b2, a, J, eta_J, C, alpha, x_s, d = p
     softness = a * (np.asarray(kappa, dtype=float) / KAPPA_REF) ** -0.5
-    return mu0 + b1 * I + b2 * I * I - softness + J * step(eta, eta_J) + C * x * x / (1 + x / x_s) * (1 + d * I)
+    return mu0 + b1 * I + b2 * I * I - softness + J * step(eta, eta_J) + mu_excess(p, I, eta, kappa)
+
+
+def nu_excess(p, I, eta, kappa):
+    """nu's fall below the cohesionless law and the step: its term in x."""
+    nu0, a1, a2, J, eta_J, alpha, G, h, q = p
+    return G * strength(eta, kappa, alpha) ** q * (1 + h * I)
 
 
 def nu_model(p, I, eta, kappa):
     nu0, a1, a2, J, eta_J, alpha, G, h, q = p
-    x = strength(eta, kappa, alpha)
-    return nu0 - a1 * I - a2 * I * I - J * step(eta, eta_J) - G * x ** q * (1 + h * I)
+    return nu0 - a1 * I - a2 * I * I - J * step(eta, eta_J) - nu_excess(p, I, eta, kappa)
 
 
 TINY = 1e-3
 MODELS = {
-    'mu': {'f': mu_model, 'names': ['mu0', 'b1', 'b2', 'a', 'J', 'eta_J', 'C', 'alpha', 'x_s', 'd'],
+    'mu': {'f': mu_model, 'excess': mu_excess, 'names': ['mu0', 'b1', 'b2', 'a', 'J', 'eta_J', 'C', 'alpha', 'x_s', 'd'],
            'start': [0.27, 1.4, -1.6, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0],
            'lower': [-np.inf, -np.inf, -np.inf, -np.inf, -np.inf, ETA_J_MIN, -np.inf, 0, TINY, -np.inf],
            'form': 'mu0 + b1 I + b2 I^2 - a (kappa/1e4)^-1/2 + J s + C x^2 / (1 + x/x_s) (1 + d I), '
                    's = 1 - exp(-sqrt(eta/eta_J)), x = (eta/10) (kappa/1e4)^-alpha'},
-    'nu': {'f': nu_model, 'names': ['nu0', 'a1', 'a2', 'J', 'eta_J', 'alpha', 'G', 'h', 'q'],
+    'nu': {'f': nu_model, 'excess': nu_excess, 'names': ['nu0', 'a1', 'a2', 'J', 'eta_J', 'alpha', 'G', 'h', 'q'],
            'start': [0.81, 0.28, 0.09, 0.027, 0.17, 0.46, 0.09, -1.2, 0.6],
            'lower': [-np.inf, -np.inf, -np.inf, -np.inf, ETA_J_MIN, 0, -np.inf, -np.inf, TINY],
            'form': 'nu0 - a1 I - a2 I^2 - J s - G x^q (1 + h I), s = 1 - exp(-sqrt(eta/eta_J)), '

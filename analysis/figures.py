@@ -254,26 +254,20 @@ def law_on_x(points_csv, law_path, out_dir):
     marks = dict(zip(sorted({r['I'] for r in rows}), 'vs<o^D>p'))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
     for ax, q in zip(axes, ('mu', 'nu')):
-        p = dict(zip(MODELS[q]['names'], form[q]['params']))
-        f = MODELS[q]['f']
-
-        def excess(I, eta, kappa):  # the form's term in x (analysis.closed_form's mu_model and nu_model)
-            x = strength(eta, kappa, p['alpha'])
-            if q == 'mu':
-                return p['C'] * x * x / (1 + x / p['x_s']) * (1 + p['d'] * I)
-            return p['G'] * x ** p['q'] * (1 + p['h'] * I)
-        sign = 1 if q == 'mu' else -1
+        p, f, excess = form[q]['params'], MODELS[q]['f'], MODELS[q]['excess']
+        alpha = p[MODELS[q]['names'].index('alpha')]
+        sign = 1 if q == 'mu' else -1  # nu falls with cohesion
         for r in rows:
-            x = float(strength(r['eta'], r['kappa'], p['alpha']))
-            measured = sign * (r[q] - f(form[q]['params'], r['I'], r['eta'], r['kappa'])) + excess(r['I'], r['eta'], r['kappa'])
-            ax.errorbar(x, measured, r[q + '_err'], ls='', marker=marks[r['I']], ms=4, color=col[r['kappa']])
+            measured = sign * (r[q] - f(p, r['I'], r['eta'], r['kappa'])) + excess(p, r['I'], r['eta'], r['kappa'])
+            ax.errorbar(float(strength(r['eta'], r['kappa'], alpha)), measured, r[q + '_err'], ls='',
+                        marker=marks[r['I']], ms=4, color=col[r['kappa']])
         xs = np.logspace(-2.5, 1, 100)
         for I, ls in zip(LAW_ON_X_I, (':', '-', '--')):
-            ax.plot(xs, excess(I, 10 * xs, 1e4), 'k', ls=ls, lw=1, label=f'form, I = {I:g}')
+            ax.plot(xs, excess(p, I, 10 * xs, 1e4), 'k', ls=ls, lw=1, label=f'form, I = {I:g}')
         ax.set_xscale('log')
         ax.set_yscale('log')
         ax.set_ylim(1e-3, 3)
-        ax.set_xlabel('x = (η/10)(κ/1e4)^−α' + f"  (α = {p['alpha']:.2f})")
+        ax.set_xlabel(f'x = (η/10)(κ/1e4)^−α  (α = {alpha:.2f})')
         ax.set_ylabel('μ* − cohesionless − step' if q == 'mu' else 'cohesionless − step − ν')
     for k in kappas:
         axes[0].plot([], [], 'o', color=col[k], label=f'κ = {k:g}')

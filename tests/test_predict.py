@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from analysis.closed_form import HELD_OUT_KAPPAS, closed_form, evaluate, mu_model, nu_model
+from analysis.closed_form import HELD_OUT_KAPPAS, MODELS, closed_form, evaluate, mu_model, nu_model, step
 from conftest import REPO
 
 TRUE_MU = [0.27, 1.4, -1.5, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0]
@@ -32,6 +32,20 @@ def synthetic_rows(rng, rel_err=0.01):
 @pytest.fixture(scope='module')
 def law():
     return closed_form(synthetic_rows(np.random.default_rng(3)))
+
+
+@pytest.mark.parametrize('q, true', [('mu', TRUE_MU), ('nu', TRUE_NU)])
+def test_rigid_grains_keep_the_step_and_lose_the_attractions_own_part(q, true):
+    f, names = MODELS[q]['f'], MODELS[q]['names']
+    J, eta_J = true[names.index('J')], true[names.index('eta_J')]
+    sign = 1 if q == 'mu' else -1
+    for I in (0.025, 0.2):
+        for eta in (2.0, 70.0):
+            rigid = f(true, I, eta, 1e30)
+            assert rigid == pytest.approx(f(true, I, 0.0, 1e30) + sign * J * step(eta, eta_J), abs=1e-12)
+            assert abs(f(true, I, eta, 1e6) - rigid) > abs(f(true, I, eta, 1e8) - rigid) > 0  # the excess fades with kappa
+            assert MODELS[q]['excess'](true, I, eta, 1e4) == pytest.approx(sign * (f(true, I, eta, 1e4) - f(true, I, 0.0, 1e4))
+                                                                           - J * step(eta, eta_J), abs=1e-12)
 
 
 def test_the_fit_finds_a_known_law_back_within_its_errors(law):
