@@ -27,7 +27,8 @@ def where(domain, I, eta, kappa):
         if v < lo * (1 - 1e-9):
             notes.append(f'extrapolated in {name} (below {lo:g})')
         elif v > hi * (1 + 1e-9):
-            notes.append(f'extrapolated in {name} (above {hi:g})')
+            towards = ", towards the form's rigid limit (the cohesionless law plus the step)" if name == 'kappa' else ''
+            notes.append(f'extrapolated in {name} (above {hi:g}){towards}')
     least = domain.get('eta_least_cohesive')
     if least is not None and 0 < eta < least * (1 - 1e-9):
         notes.append(f'between eta = 0 and {least:g}, where no point measures the step at small cohesion')
