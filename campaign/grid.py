@@ -26,6 +26,8 @@ BLOCKS = [
     (('1e4', '1e5', '1e6'), ('2', '5'), ('0.2', '0.1', '0.025'), 'small cohesion (issue 37)'),
     (('1e7',), ('10', '30', '70'), ('0.2', '0.1', '0.025'), 'the rigid limit (issue 37)'),
     (('1e5',), ('0.5', '0.2'), ('0.1',), 'where the step in mu* at small cohesion happens (all of it by eta = 0.5)'),
+    (('1e4', '1e5'), ('0.2', '0.5', '1'), ('0.1',), "whether the step's width depends on the stiffness"),
+    (('1e5',), ('0.2', '0.5', '1'), ('0.025', '0.2'), "whether the step's width depends on I"),
 ]
 
 
