@@ -392,7 +392,7 @@ def closed_form_section(law_path):
     return lines
 
 
-SMALL_ETA = (0.0, 0.2, 0.5, 2.0, 5.0, 10.0)  # a column each where any kappa has it
+SMALL_ETA = (0.0, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0)  # a column each where any kappa has it
 
 
 def small_cohesion_section(rows):
