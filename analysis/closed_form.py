@@ -30,6 +30,8 @@ analysis.predict reads it from there.
 import numpy as np
 from scipy.optimize import least_squares
 
+from analysis.weighted_fit import scaled_covariance
+
 KAPPA_REF = 1e4
 # held out of the fit and predicted: the points at the stiffnesses between the grid's decades
 HELD_OUT_KAPPAS = (3e4, 9e4, 1.4e5, 2e5)
@@ -105,8 +107,7 @@ def fit(points, model):
     res = min((_fit(model, I, eta, kappa, y, err, start=p0) for p0 in starts), key=lambda r: r.cost)
     dof = len(y) - len(res.x)
     chi2 = float(np.sum(res.fun ** 2))
-    J = res.jac
-    cov = np.linalg.pinv(J.T @ J) * max(1.0, chi2 / dof if dof > 0 else 1.0)
+    cov = scaled_covariance(res)
     loo = []
     for j in range(len(y)):  # leave one out, refit from the full fit's parameters, predict it
         keep = np.arange(len(y)) != j

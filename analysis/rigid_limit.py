@@ -23,6 +23,7 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import least_squares
 
+from analysis.weighted_fit import scaled_covariance
 from common.run_io import atomic_write_text
 
 KAPPA_REF = 1e4
@@ -62,7 +63,7 @@ def fit_saturating(series):
     res = least_squares(residuals, start, bounds=([0.01] + [-np.inf] * (2 * len(keys)), np.inf), x_scale='jac')
     dof = len(res.fun) - len(res.x)
     chi2 = float(res.fun @ res.fun)
-    cov = np.linalg.pinv(res.jac.T @ res.jac) * max(1.0, chi2 / dof if dof > 0 else 1.0)
+    cov = scaled_covariance(res)
     err = np.sqrt(np.diag(cov))
     per = {k: {'mu_inf': float(res.x[1 + 2 * j]), 'mu_inf_err': float(err[1 + 2 * j]), 'A': float(res.x[2 + 2 * j]),
                'A_err': float(err[2 + 2 * j])} for j, k in enumerate(keys)}
@@ -81,7 +82,7 @@ def fit_own_beta(pts):
                         bounds=([-np.inf, -np.inf, 0.01], np.inf), x_scale='jac')
     dof = len(y) - 3
     chi2 = float(res.fun @ res.fun)
-    err = np.sqrt(np.diag(np.linalg.pinv(res.jac.T @ res.jac) * max(1.0, chi2 / dof)))
+    err = np.sqrt(np.diag(scaled_covariance(res)))
     return {'mu_inf': float(res.x[0]), 'mu_inf_err': float(err[0]), 'beta': float(res.x[2]), 'beta_err': float(err[2]),
             'chi2': chi2, 'dof': dof}
 
