@@ -241,26 +241,23 @@ LAW_ON_X_I = (0.025, 0.1, 0.2)
 def law_on_x(points_csv, law_path, out_dir):
     """The measured excess of every cohesive point (steady, homogeneous) over the closed form's cohesionless part and
     step, against the form's x, beside the form's excess at LAW_ON_X_I; mu* and nu (analysis.closed_form)."""
-    import csv
     from analysis.closed_form import MODELS, strength
     form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
     if 'mu' not in form:
         return None
-    with open(points_csv) as f:
-        rows = [{k: float(v) for k, v in r.items() if k != 'dir' and k != 'stop_reason'} for r in csv.DictReader(f)]
-    rows = [r for r in rows if r['steady'] and r['homogeneous'] and r['eta'] > 0]
-    kappas = sorted({r['kappa'] for r in rows})
-    col = dict(zip(kappas, plt.get_cmap('viridis')(np.linspace(0, 0.9, len(kappas)))))
-    marks = dict(zip(sorted({r['I'] for r in rows}), 'vs<o^D>p'))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
-    for ax, q in zip(axes, ('mu', 'nu')):
+    for ax, q, quantity in zip(axes, ('mu', 'nu'), ('mu_star', 'nu')):
+        pts = {k: v for k, v in read_points(points_csv, quantity, 'usable').items() if k[1] > 0}
+        kappas = sorted({k for k, _ in pts})
+        col = dict(zip(kappas, plt.get_cmap('viridis')(np.linspace(0, 0.9, len(kappas)))))
+        marks = dict(zip(sorted({i for I, _, _ in pts.values() for i in I}), 'vs<o^D>p'))
         p, f, excess = form[q]['params'], MODELS[q]['f'], MODELS[q]['excess']
         alpha = p[MODELS[q]['names'].index('alpha')]
         sign = 1 if q == 'mu' else -1  # nu falls with cohesion
-        for r in rows:
-            measured = sign * (r[q] - f(p, r['I'], r['eta'], r['kappa'])) + excess(p, r['I'], r['eta'], r['kappa'])
-            ax.errorbar(float(strength(r['eta'], r['kappa'], alpha)), measured, r[q + '_err'], ls='',
-                        marker=marks[r['I']], ms=4, color=col[r['kappa']])
+        for (kappa, eta), (Is, ys, errs) in pts.items():
+            for I, y, err in zip(Is, ys, errs):
+                measured = sign * (y - f(p, I, eta, kappa)) + excess(p, I, eta, kappa)
+                ax.errorbar(float(strength(eta, kappa, alpha)), measured, err, ls='', marker=marks[I], ms=4, color=col[kappa])
         xs = np.logspace(-2.5, 1, 100)
         for I, ls in zip(LAW_ON_X_I, (':', '-', '--')):
             ax.plot(xs, excess(p, I, 10 * xs, 1e4), 'k', ls=ls, lw=1, label=f'form, I = {I:g}')
