@@ -20,6 +20,11 @@ The excess over the step grows as x^2 while bonds are rare and as x once they pe
 it from kappa = 1e4 to 1e7 (results/campaign.md). So the rigid limit (x -> 0 at fixed eta) is the cohesionless law
 plus the step, which is what the kappa = 1e7 points say; the form has no separate rigid-limit cohesion.
 
+Each point is placed at its measured state: I, eta and kappa from the window's <sigma_yy> rather than the imposed P
+(measured_state). The height rule leaves <sigma_yy> off P by up to 5 % (20 of 89 steady points beyond 1 %, most at
+large kappa, where the flow still dilates slowly), and such a cell flows at other I, eta and kappa than the nominal
+ones. On the 82 points of 2026-12-22: chi2/dof 6.42 -> 6.13 for mu*, 95 -> 92 for nu.
+
 Weighted least squares on the points' errors; eta_J is bounded at ETA_J_MIN (below the smallest eta measured the
 step's width is not known), alpha, x_s and q above 0. The parameters' covariance is scaled by chi2/dof where that
 exceeds 1 (the form misses the points by more than their errors); the prediction's error adds, in quadrature, the
@@ -93,10 +98,19 @@ def _fit(model, I, eta, kappa, y, err, start=None):
     return res
 
 
+def measured_state(row):
+    """(I, eta, kappa) of a points.csv row at its measured normal stress s P (s = syy_over_P; 1 where not recorded):
+    I = gamma_dot sqrt(m / sigma_yy), eta = Nc / (sigma_yy d), kappa = kn / sigma_yy."""
+    s = float(row.get('syy_over_P') or 1.0)
+    s = s if np.isfinite(s) and s > 0 else 1.0
+    return float(row['I']) / np.sqrt(s), float(row['eta']) / s, float(row['kappa']) / s
+
+
 def fit(points, model):
-    """points: [{'I', 'eta', 'kappa', 'mu', 'mu_err', 'nu', 'nu_err'}] (the fitted ones); model 'mu' or 'nu'.
+    """points: [{'I', 'eta', 'kappa', 'mu', 'mu_err', 'nu', 'nu_err'}, optionally 'syy_over_P'] (the fitted ones),
+    each placed at its measured_state; model 'mu' or 'nu'.
     Returns {'form', 'names', 'params', 'cov', 'chi2_per_dof', 'dof', 'loo_rel_rms', 'loo_rel_max', 'points'}."""
-    I, eta, kappa = (np.array([float(p[k]) for p in points]) for k in ('I', 'eta', 'kappa'))
+    I, eta, kappa = (np.array(c) for c in zip(*(measured_state(p) for p in points)))
     y, err = np.array([float(p[model]) for p in points]), np.array([float(p[model + '_err']) for p in points])
     m = MODELS[model]
     starts = []
@@ -148,13 +162,13 @@ def domain_of(points):
 
 
 def predictions(form, rows):
-    """The fitted forms' predictions of rows (points.csv rows), with each one's z in combined errors."""
+    """The fitted forms' predictions of rows (points.csv rows) at their measured_state, with each one's z in combined
+    errors; each entry keeps the row's nominal I, eta and kappa."""
     out = []
     for r in rows:
-        I, eta, kappa = float(r['I']), float(r['eta']), float(r['kappa'])
-        entry = {'I': I, 'eta': eta, 'kappa': kappa}
+        entry = {'I': float(r['I']), 'eta': float(r['eta']), 'kappa': float(r['kappa'])}
         for q in ('mu', 'nu'):
-            v, e = evaluate(form[q], q, I, eta, kappa)
+            v, e = evaluate(form[q], q, *measured_state(r))
             entry.update({q: float(r[q]), q + '_err': float(r[q + '_err']), q + '_predicted': v, q + '_predicted_err': e,
                           q + '_z': (v - float(r[q])) / float(np.hypot(e, float(r[q + '_err'])))})
         out.append(entry)

@@ -375,6 +375,8 @@ def closed_form_section(law_path):
     rigid += [f"| {I:g} | {limit('mu', I, 0.0)} | {limit('mu', I, 10.0)} | {limit('nu', I, 0.0)} | {limit('nu', I, 10.0)} |"
               for I in RIGID_I]
     d = form['domain']
+    lines += ['- Each point is fitted and predicted at its measured state: with ⟨σyy⟩ = s P, at I/√s, η/s and κ/s '
+              '(`closed_form.measured_state`); the tables show the nominal I, η, κ.']
     lines += [f"- Measured domain: I in [{d['I'][0]:g}, {d['I'][1]:g}], η in [{d['eta'][0]:g}, {d['eta'][1]:g}], κ in "
               f"[{d['kappa'][0]:g}, {d['kappa'][1]:g}]; runs banded at 4η/κ ≥ {d['banded_above_4eta_over_kappa']}."] + rigid + ['']
     stiffest = form.get('stiffest_predicted') or {}

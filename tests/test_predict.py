@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from analysis.closed_form import HELD_OUT_KAPPAS, MODELS, closed_form, evaluate, mu_model, nu_model, step
+from analysis.closed_form import HELD_OUT_KAPPAS, MODELS, closed_form, evaluate, fit, mu_model, nu_model, step
 from conftest import REPO
 
 TRUE_MU = [0.27, 1.4, -1.5, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0]
@@ -66,6 +66,27 @@ def test_the_stiffest_kappa_is_predicted_by_a_fit_without_it(law):
     stiffest = law['stiffest_predicted']
     z = np.array([h['mu_z'] for h in stiffest['points']] + [h['nu_z'] for h in stiffest['points']])
     assert stiffest['kappa'] == 1e6 and len(z) >= 10 and np.all(np.abs(z) < 4) and np.sqrt(np.mean(z ** 2)) < 2, z
+
+
+def test_each_point_is_fitted_at_its_measured_normal_stress():
+    """A cell whose <sigma_yy> is s P flows at I / sqrt(s), eta / s and kappa / s: drawn so (s up to 1.08), the points
+    give the true law back only where each is read at its measured stress."""
+    rng = np.random.default_rng(5)
+    rows = []
+    for kappa in (1e3, 1e4, 1e5, 1e6):
+        for eta in (0, 0.5, 2, 10, 30, 70):
+            for I in (0.025, 0.1, 0.2):
+                if eta > 0 and 4 * eta / kappa >= 0.02:
+                    continue
+                s = 1 + 0.08 * rng.random()
+                mu = mu_model(TRUE_MU, I / np.sqrt(s), eta / s, kappa / s)
+                rows.append({'I': I, 'eta': eta, 'kappa': kappa, 'syy_over_P': s,  # errors 0.3 %, as at kappa = 1e7
+                             'mu': mu * (1 + 0.003 * rng.normal()), 'mu_err': 0.003 * mu})
+    at_stress = fit(rows, 'mu')
+    z = (np.array(at_stress['params']) - TRUE_MU) / np.sqrt(np.diag(at_stress['cov']))
+    assert at_stress['chi2_per_dof'] < 1.6 and np.all(np.abs(z) < 4), z
+    nominal = fit([{k: v for k, v in r.items() if k != 'syy_over_P'} for r in rows], 'mu')
+    assert nominal['chi2_per_dof'] > 2 * at_stress['chi2_per_dof']  # seeds 0-4: 3.7-7.3 times
 
 
 def test_the_prediction_error_covers_the_true_law_between_the_points(law):
