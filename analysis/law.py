@@ -23,9 +23,7 @@ from scipy.optimize import curve_fit
 
 from common.homogeneity import homogeneity, read_profiles
 from common.run_io import atomic_write_csv, atomic_write_text, series_file
-from common.steady import friction_from_stress, shear_steady_window, steady_window
-
-PRESSURE_TOLERANCE = 0.03
+from common.steady import PRESSURE_TOLERANCE, friction_from_stress, pressure_balanced, shear_steady_window, steady_window
 
 
 def load_runs(root):
@@ -72,11 +70,11 @@ def key(run):
     return kappa(run), float(run['params']['eta'])
 
 
-def pressure_balanced(run, tolerance=PRESSURE_TOLERANCE):
+def run_pressure_balanced(run, tolerance=PRESSURE_TOLERANCE):
     syy = run['mu_star'].get('syy')
     if not syy:
         return True  # a run without the stress record (synthetic data): nothing to check
-    return abs(syy['mean'] - 1.0) <= max(tolerance, 3 * syy['err'])
+    return pressure_balanced(syy['mean'], syy['err'], tolerance)
 
 
 def drifting(run):
@@ -95,7 +93,7 @@ def is_steady(run, tolerance=PRESSURE_TOLERANCE):
     replicas combined: every replica)."""
     if 'members' in run:
         return all(is_steady(m, tolerance) for m in run['members'])
-    return pressure_balanced(run, tolerance) and not drifting(run)
+    return run_pressure_balanced(run, tolerance) and not drifting(run)
 
 
 def is_homogeneous(run):

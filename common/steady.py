@@ -171,6 +171,13 @@ def shear_steady_window(series, min_strain):
 
 
 STOP_DRIFT_Z = 2.0  # the adaptive stop waits while the halves of the window differ by more (window_drift)
+PRESSURE_TOLERANCE = 0.03  # steady: |<sigma_yy>/P - 1| within this or 3 errors (analysis.law's rule; the stop waits)
+
+
+def pressure_balanced(syy_over_P, err, tolerance=PRESSURE_TOLERANCE):
+    """Whether the window's mean sigma_yy (in units of P, with its error) matches the imposed pressure: the height
+    has stopped moving on average."""
+    return abs(syy_over_P - 1.0) <= max(tolerance, 3 * err)
 
 
 def window_drift(series, window, mu=None):
@@ -189,7 +196,8 @@ def shear_target_reached(series, min_strain, target, rel_target=0.0, min_window=
     least min_window strain units and min_independent independent samples of the linearised mu*
     (independent_samples), mu* is known to +-max(target, rel_target |mu*|) (target_reached) and no signal
     drifts over the window by more than STOP_DRIFT_Z (MSER trades bias for variance: it leaves a bias of
-    the order of the error, which the drift bounds). Returns (reached, friction_from_stress result or None,
+    the order of the error, which the drift bounds) and the window's sigma_yy is balanced (pressure_balanced:
+    series in units of P), the steady rule the law applies. Returns (reached, friction_from_stress result or None,
     transient strain)."""
     w, start, _ = shear_steady_window(series, min_strain)
     if len(w) < 2 or series['strain'][w[-1]] - series['strain'][w[0]] < min_window - 1e-9:
@@ -199,6 +207,8 @@ def shear_target_reached(series, min_strain, target, rel_target=0.0, min_window=
         return False, None, start
     reached, f = target_reached(series['time'], series['int_sxy'], series['int_syy'], w,
                                 max(target, rel_target * abs(f['mean'])))
+    if reached:
+        reached = pressure_balanced(f['syy']['mean'], f['syy']['err'])
     if reached:
         z = window_drift(series, w, f['mean'])
         reached = all(abs(v) <= STOP_DRIFT_Z for v in z.values() if np.isfinite(v))

@@ -191,3 +191,25 @@ def test_adaptive_stop_averages_over_at_least_the_minimum_window():
     assert MIN_WINDOW_STRAIN == 10.0
     assert 10.0 <= first_stop() < 10.6
     assert 2.0 <= first_stop(min_window=2.0) < 2.6
+
+
+def test_adaptive_stop_waits_while_the_normal_stress_is_off_the_imposed_pressure():
+    """A window steady in every signal but with sigma_yy 6 % above P (a height rule still dilating the cell, seen at
+    kappa = 1e7): the law would call it not steady, so the stop does not end the run there; the same noise at P
+    stops it."""
+    from common.steady import shear_target_reached
+    rng = np.random.default_rng(5)
+    n = 3000
+    strain = np.arange(n + 1) * 0.01
+    t = strain / 0.1
+    noise_yy, noise_xy, noise_nu = (rng.normal(0, 1, n + 1) for _ in range(3))
+
+    def series(level):  # the same fluctuations, scaled to the level
+        syy = level * (1 + 0.01 * noise_yy)
+        sxy = -level * (0.5 * (1 + 0.01 * noise_yy) + 0.01 * noise_xy)
+        return {'strain': strain, 'time': t, 'nu': 0.8 + 0.001 * noise_nu,
+                'int_syy': np.concatenate([[0], np.cumsum(syy[1:] * np.diff(t))]),
+                'int_sxy': np.concatenate([[0], np.cumsum(sxy[1:] * np.diff(t))])}
+    assert shear_target_reached(series(1.0), 1.0, 0.05)[0]
+    reached, f, _ = shear_target_reached(series(1.06), 1.0, 0.05)
+    assert not reached and abs(f['mean'] - 0.5) < 0.01 and abs(f['syy']['mean'] - 1.06) < 0.005
