@@ -42,11 +42,17 @@ def read_points(path):
             if len({p[0] for p in v}) >= MIN_KAPPAS and max(p[0] for p in v) >= STIFFEST}
 
 
-def local_slopes(points):
+def local_slopes(points, offset=0.0, offset_err=0.0, min_ratio=1.0):
+    """d ln(mu* - offset) / d ln kappa between neighbouring points (kappa, mu*, err), with its error (the offset's
+    error enters both ends); only neighbours at least min_ratio apart in kappa and both above the offset."""
     out = []
     for (k1, m1, e1), (k2, m2, e2) in zip(points, points[1:]):
+        x1, x2 = m1 - offset, m2 - offset
+        if k2 / k1 < min_ratio or x1 <= 0 or x2 <= 0:
+            continue
         d = math.log(k2 / k1)
-        out.append({'from': k1, 'to': k2, 'slope': math.log(m2 / m1) / d, 'err': math.hypot(e1 / m1, e2 / m2) / d})
+        out.append({'from': k1, 'to': k2, 'slope': math.log(x2 / x1) / d,
+                    'err': math.hypot(e1 / x1, e2 / x2, offset_err * (1 / x2 - 1 / x1)) / d})
     return out
 
 
@@ -131,17 +137,10 @@ def excess_over_plateau(rows):
         err = float(math.hypot(1 / math.sqrt(np.sum(w)), spread))
         strong = {}
         for r in (r for r in rows if r['I'] == I and r['eta'] > PLATEAU_ETA):
-            pts = list(zip(r['kappas'], r['mu'], r['mu_err']))
-            slopes = []
-            for (k1, m1, e1), (k2, m2, e2) in zip(pts, pts[1:]):
-                x1, x2 = m1 - plateau, m2 - plateau
-                if k2 / k1 < 3 or x1 <= 0 or x2 <= 0:  # neighbours a decade or so apart, above the plateau
-                    continue
-                d = math.log(k2 / k1)
-                slopes.append({'from': k1, 'to': k2, 'slope': math.log(x2 / x1) / d,
-                               'err': math.sqrt((e1 / x1) ** 2 + (e2 / x2) ** 2 + (err * (1 / x2 - 1 / x1)) ** 2) / d,
-                               'excess_at_stiffest': x2})
-            strong[r['eta']] = slopes
+            mu_at = dict(zip(r['kappas'], r['mu']))
+            # neighbours a decade or so apart, above the plateau
+            slopes = local_slopes(list(zip(r['kappas'], r['mu'], r['mu_err'])), plateau, err, min_ratio=3)
+            strong[r['eta']] = [{**sl, 'excess_at_stiffest': mu_at[sl['to']] - plateau} for sl in slopes]
         out[I] = {'plateau': plateau, 'plateau_err': err, 'series': strong}
     return out
 
