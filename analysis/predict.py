@@ -3,6 +3,7 @@ errors and where the point lies: inside the measured domain, or an extrapolation
 banded or failed.
 
     python3 -m analysis.predict eta=20 kappa=3e5 I=0.05 [--law results/campaign/law.json] [--json]
+    python3 -m analysis.predict eta=20 kappa=inf I=0.05       the rigid limit (the form's, beyond the stiffest run)
 """
 import json
 import math
@@ -12,7 +13,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_LAW = REPO / 'results' / 'campaign' / 'law.json'
 ARGS = {'I': (lambda v: 0 < v <= 1, 'in (0, 1]'), 'eta': (lambda v: 0 <= v <= 1000, 'in [0, 1000]'),
-        'kappa': (lambda v: 10 <= v <= 1e12, 'in [10, 1e12]')}
+        'kappa': (lambda v: 10 <= v <= 1e12 or v == math.inf, 'in [10, 1e12], or inf (rigid grains)')}
 
 
 class BadInput(ValueError):
@@ -26,6 +27,9 @@ def where(domain, I, eta, kappa):
         lo, hi = domain[name]
         if v < lo * (1 - 1e-9):
             notes.append(f'extrapolated in {name} (below {lo:g})')
+        elif name == 'kappa' and v == math.inf:
+            notes.append(f"the form's rigid limit (kappa -> inf: the cohesionless law plus the step), extrapolated beyond "
+                         f"the stiffest run ({hi:g})")
         elif v > hi * (1 + 1e-9):
             towards = ", towards the form's rigid limit (the cohesionless law plus the step)" if name == 'kappa' else ''
             notes.append(f'extrapolated in {name} (above {hi:g}){towards}')
@@ -74,7 +78,7 @@ def parse(argv):
                 raise BadInput(f'predict: {k} is given twice')
             x = number(v)
             ok, allowed = ARGS[k]
-            if x is None or not math.isfinite(x) or not ok(x):
+            if x is None or math.isnan(x) or not ok(x):
                 raise BadInput(f'predict: {k} = {v!r} is out of range{not_a_number(v)}: must be {allowed}')
             given[k] = x
     missing = [k for k in ARGS if k not in given]

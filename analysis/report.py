@@ -347,7 +347,7 @@ def incline_against_law_lines(runs, incline, I_max, kappa=1e4, law=None, collaps
     return lines
 
 
-RIGID_KAPPA, RIGID_I = 1e30, (0.025, 0.1, 0.2)  # kappa standing for infinity in the closed form's rigid limit
+RIGID_KAPPA, RIGID_I = math.inf, (0.025, 0.1, 0.2)  # the closed form's rigid limit (analysis.predict kappa=inf)
 
 
 def closed_form_section(law_path):

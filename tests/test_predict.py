@@ -2,6 +2,7 @@
 from a known law: the fit finds it back, the held-out points are predicted within their errors, the predictor
 names extrapolations and the banded region, and bad arguments get one line."""
 import json
+import math
 import subprocess
 
 import numpy as np
@@ -41,8 +42,8 @@ def test_rigid_grains_keep_the_step_and_lose_the_attractions_own_part(q, true):
     sign = 1 if q == 'mu' else -1
     for I in (0.025, 0.2):
         for eta in (2.0, 70.0):
-            rigid = f(true, I, eta, 1e30)
-            assert rigid == pytest.approx(f(true, I, 0.0, 1e30) + sign * J * step(eta, eta_J), abs=1e-7)  # x^q: slow
+            rigid = f(true, I, eta, math.inf)
+            assert rigid == pytest.approx(f(true, I, 0.0, math.inf) + sign * J * step(eta, eta_J), abs=1e-12)
             assert abs(f(true, I, eta, 1e6) - rigid) > abs(f(true, I, eta, 1e8) - rigid) > 0  # the excess fades with kappa
             assert MODELS[q]['excess'](true, I, eta, 1e4) == pytest.approx(sign * (f(true, I, eta, 1e4) - f(true, I, 0.0, 1e4))
                                                                            - J * step(eta, eta_J), abs=1e-12)
@@ -123,9 +124,18 @@ def test_predict_gives_one_json_line_and_names_extrapolation_and_the_banded_regi
     assert 'between eta = 0 and 0.5' in weak['domain']  # the synthetic grid's least cohesion
 
 
+def test_rigid_grains_are_predicted_as_the_cohesionless_law_plus_the_step(law_file, law):
+    rigid = json.loads(predict('eta=30', 'kappa=inf', 'I=0.1', '--json', law_path=law_file).stdout)
+    assert "rigid limit" in rigid['domain'] and 'beyond the stiffest run (1e+06)' in rigid['domain']
+    mu, nu = (dict(zip(MODELS[q]['names'], law[q]['params'])) for q in ('mu', 'nu'))
+    I = 0.1
+    assert rigid['mu'] == pytest.approx(mu['mu0'] + mu['b1'] * I + mu['b2'] * I * I + mu['J'] * step(30, mu['eta_J']), abs=1e-9)
+    assert rigid['nu'] == pytest.approx(nu['nu0'] - nu['a1'] * I - nu['a2'] * I * I - nu['J'] * step(30, nu['eta_J']), abs=1e-9)
+
+
 @pytest.mark.parametrize('args, word', [(['eta=20', 'kappa=10^4', 'I=0.05'], 'kappa'), (['eta=20', 'I=0.05'], 'kappa='),
                                         (['eta=-1', 'kappa=1e4', 'I=0.05'], 'eta'), (['eta=1', 'kappa=1e4', 'I=2'], 'I'),
-                                        (['x=1'], "'x=1'")])
+                                        (['x=1'], "'x=1'"), (['eta=1', 'kappa=-inf', 'I=0.1'], 'inf (rigid')])
 def test_bad_arguments_get_one_line_and_exit_2(law_file, args, word):
     out = predict(*args, law_path=law_file)
     lines = out.stderr.strip().splitlines()
