@@ -23,7 +23,8 @@ import numpy as np  # noqa: E402
 
 from common.incline_profiles import bulk_mask  # noqa: E402
 from common.run_io import series_file  # noqa: E402
-from analysis.law import combine_replicas, fit_linear, law_table, load_runs, points, read_points, read_table  # noqa: E402
+from analysis.law import (combine_replicas, fit_linear, law_table, load_runs, points, read_point_rows, read_points,  # noqa: E402
+                          read_table)
 from analysis.plotting import save  # noqa: E402
 
 FIG2CF_I = (0.01, 0.025, 0.05, 0.1)
@@ -240,24 +241,27 @@ LAW_ON_X_I = (0.025, 0.1, 0.2)
 
 def law_on_x(points_csv, law_path, out_dir):
     """The measured excess of every cohesive point (steady, homogeneous) over the closed form's cohesionless part and
-    step, against the form's x, beside the form's excess at LAW_ON_X_I; mu* and nu (analysis.closed_form)."""
-    from analysis.closed_form import MODELS, strength
+    step, against the form's x, beside the form's excess at LAW_ON_X_I; mu* and nu (analysis.closed_form). Each point
+    at its measured state, as the form is fitted (closed_form.measured_state); coloured by its nominal kappa and I."""
+    from analysis.closed_form import MODELS, measured_state, strength
     form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
     if 'mu' not in form:
         return None
+    rows = sorted((r for r in read_point_rows(points_csv, 'usable') if float(r['eta']) > 0),
+                  key=lambda r: (float(r['kappa']), float(r['eta']), float(r['I'])))
+    kappas = sorted({float(r['kappa']) for r in rows})
+    col = dict(zip(kappas, plt.get_cmap('viridis')(np.linspace(0, 0.9, len(kappas)))))
+    marks = dict(zip(sorted({float(r['I']) for r in rows}), 'vs<o^D>p'))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
-    for ax, q, quantity in zip(axes, ('mu', 'nu'), ('mu_star', 'nu')):
-        pts = {k: v for k, v in read_points(points_csv, quantity, 'usable').items() if k[1] > 0}
-        kappas = sorted({k for k, _ in pts})
-        col = dict(zip(kappas, plt.get_cmap('viridis')(np.linspace(0, 0.9, len(kappas)))))
-        marks = dict(zip(sorted({i for I, _, _ in pts.values() for i in I}), 'vs<o^D>p'))
+    for ax, q in zip(axes, ('mu', 'nu')):
         p, f, excess = form[q]['params'], MODELS[q]['f'], MODELS[q]['excess']
         alpha = p[MODELS[q]['names'].index('alpha')]
         sign = 1 if q == 'mu' else -1  # nu falls with cohesion
-        for (kappa, eta), (Is, ys, errs) in pts.items():
-            for I, y, err in zip(Is, ys, errs):
-                measured = sign * (y - f(p, I, eta, kappa)) + excess(p, I, eta, kappa)
-                ax.errorbar(float(strength(eta, kappa, alpha)), measured, err, ls='', marker=marks[I], ms=4, color=col[kappa])
+        for r in rows:
+            I, eta, kappa = measured_state(r)
+            measured = sign * (float(r[q]) - f(p, I, eta, kappa)) + excess(p, I, eta, kappa)
+            ax.errorbar(float(strength(eta, kappa, alpha)), measured, float(r[q + '_err']), ls='', marker=marks[float(r['I'])],
+                        ms=4, color=col[float(r['kappa'])])
         xs = np.logspace(-2.5, 1, 100)
         for I, ls in zip(LAW_ON_X_I, (':', '-', '--')):
             ax.plot(xs, excess(p, I, 10 * xs, 1e4), 'k', ls=ls, lw=1, label=f'form, I = {I:g}')

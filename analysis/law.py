@@ -266,17 +266,23 @@ def points_table(runs):
     return [point_row(r) for r in sorted(runs, key=lambda r: (kappa(r), r['params']['eta'], r['params']['I']))]
 
 
+def read_point_rows(path, select=None):
+    """points.csv's rows (point_row's columns, as text); select 'usable': the steady, homogeneous ones; any other
+    value: the others."""
+    with open(path, newline='') as f:
+        rows = list(csv.DictReader(f))
+    if select is None:
+        return rows
+    return [r for r in rows if (r['steady'] == '1' and r['homogeneous'] == '1') == (select == 'usable')]
+
+
 def read_points(path, quantity='mu_star', select=None):
     """points()'s answer from points.csv (point_row's columns) instead of the runs: what the figures read"""
     column = {'mu_star': 'mu'}.get(quantity, quantity)
     by_key = {}
-    with open(path, newline='') as f:
-        for r in csv.DictReader(f):
-            ok = r['steady'] == '1' and r['homogeneous'] == '1'
-            if select is not None and ok != (select == 'usable'):
-                continue
-            by_key.setdefault((float(r['kappa']), float(r['eta'])), []).append(
-                (float(r['I']), float(r[column]), float(r.get(column + '_err') or 'nan')))
+    for r in read_point_rows(path, select):
+        by_key.setdefault((float(r['kappa']), float(r['eta'])), []).append(
+            (float(r['I']), float(r[column]), float(r.get(column + '_err') or 'nan')))
     return {k: tuple(np.array(c) for c in zip(*sorted(rows))) for k, rows in sorted(by_key.items())}
 
 

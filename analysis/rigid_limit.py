@@ -14,7 +14,6 @@ strong cohesion may approach its limit at another rate). Writes rigid_limit.json
 Usage: python3 -m analysis.rigid_limit POINTS.csv --out rigid_limit.json [--figure DIR]
 """
 import argparse
-import csv
 import json
 import math
 from pathlib import Path
@@ -23,6 +22,7 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import least_squares
 
+from analysis.law import read_point_rows
 from analysis.weighted_fit import scaled_covariance
 from common.run_io import atomic_write_text
 
@@ -31,12 +31,11 @@ STIFFEST = 1e6  # a series must reach at least this stiffness
 MIN_KAPPAS = 3
 
 
-def read_points(path):
-    """{(eta, I): [(kappa, mu, mu_err), ...] sorted by kappa} of the steady, homogeneous points"""
+def series_of(path):
+    """{(eta, I): [(kappa, mu, mu_err), ...] sorted by kappa} of points.csv's steady, homogeneous points, for the
+    (eta, I) measured at MIN_KAPPAS stiffnesses up to STIFFEST at least"""
     series = {}
-    for r in csv.DictReader(open(path)):
-        if r['steady'] != '1' or r['homogeneous'] != '1':
-            continue
+    for r in read_point_rows(path, 'usable'):
         series.setdefault((float(r['eta']), float(r['I'])), []).append((float(r['kappa']), float(r['mu']), float(r['mu_err'])))
     return {k: sorted(v) for k, v in series.items()
             if len({p[0] for p in v}) >= MIN_KAPPAS and max(p[0] for p in v) >= STIFFEST}
@@ -202,7 +201,7 @@ def main(argv=None):
     ap.add_argument('--out', required=True)
     ap.add_argument('--figure', default=None, help='a directory for the figure')
     a = ap.parse_args(argv)
-    series = read_points(a.points)
+    series = series_of(a.points)
     if len(series) < 2:  # a small campaign (make quick): said, not failed
         error = f'{len(series)} series of {MIN_KAPPAS} stiffnesses or more up to {STIFFEST:g} in {a.points}: too few'
         atomic_write_text(a.out, json.dumps({'error': error}) + '\n')
