@@ -16,7 +16,6 @@ Usage: python3 -m analysis.rigid_limit POINTS.csv --out rigid_limit.json [--figu
 import argparse
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 from scipy import stats
