@@ -70,7 +70,7 @@ public:
 		((std::vector<shared_ptr<Engine>>, engines, , , "The engines of the step, in order (as :yref:`Omega.engines` would hold them)."))
 		((long, syncs, 0, Attr::readonly, "How many times the arrays were written back (diagnostics)."))
 		((bool, forecastWriteBacks, true, Attr::noSave, "Store each contact's outcome only at the steps after which a write-back or the layer stress's sample may come (foreseen from the engines after the contact loop; one nobody foresaw recomputes them). False: at every step, as before (for comparisons; the trajectory is the same either way). Not saved."))
-		((long, outcomeStores, 0, Attr::readonly | Attr::noSave, "How many contact steps stored each contact's outcome (overlap, normal force, contact point, shear increment) for YADE's objects: only those after which a write-back or the layer stress's sample may come (diagnostics; not saved)."))
+		((long, outcomeStores, 0, (Attr::readonly | Attr::noSave), "How many contact steps stored each contact's outcome (overlap, normal force, contact point, shear increment) for YADE's objects: only those after which a write-back or the layer stress's sample may come (diagnostics; not saved)."))
 	);
 	// clang-format on
 };
