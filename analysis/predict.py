@@ -27,11 +27,9 @@ def where(domain, I, eta, kappa):
         lo, hi = domain[name]
         if v < lo * (1 - 1e-9):
             notes.append(f'extrapolated in {name} (below {lo:g})')
-        elif name == 'kappa' and v == math.inf:
-            notes.append(f"the form's rigid limit (kappa -> inf: the cohesionless law plus the step), extrapolated beyond "
-                         f"the stiffest run ({hi:g})")
         elif v > hi * (1 + 1e-9):
-            towards = ", towards the form's rigid limit (the cohesionless law plus the step)" if name == 'kappa' else ''
+            towards = ((', at' if v == math.inf else ', towards') + " the form's rigid limit (the cohesionless law plus the step)"
+                       if name == 'kappa' else '')
             notes.append(f'extrapolated in {name} (above {hi:g}){towards}')
     least = domain.get('eta_least_cohesive')
     if least is not None and 0 < eta < least * (1 - 1e-9):

@@ -126,7 +126,7 @@ def test_predict_gives_one_json_line_and_names_extrapolation_and_the_banded_regi
 
 def test_rigid_grains_are_predicted_as_the_cohesionless_law_plus_the_step(law_file, law):
     rigid = json.loads(predict('eta=30', 'kappa=inf', 'I=0.1', '--json', law_path=law_file).stdout)
-    assert "rigid limit" in rigid['domain'] and 'beyond the stiffest run (1e+06)' in rigid['domain']
+    assert rigid['domain'] == "extrapolated in kappa (above 1e+06), at the form's rigid limit (the cohesionless law plus the step)"
     mu, nu = (dict(zip(MODELS[q]['names'], law[q]['params'])) for q in ('mu', 'nu'))
     I = 0.1
     assert rigid['mu'] == pytest.approx(mu['mu0'] + mu['b1'] * I + mu['b2'] * I * I + mu['J'] * step(30, mu['eta_J']), abs=1e-9)
