@@ -94,6 +94,10 @@ def main(argv=None):
     except BadInput as err:
         print(f'ERROR: {err}', file=sys.stderr)
         return 2
+    except ModuleNotFoundError as err:  # a python3 that pyenv or a virtualenv puts first, without the field's packages
+        print(f'ERROR: predict: {err.name} is not installed for {sys.executable}: run it with /usr/bin/python3 '
+              f'(make setup installs Debian\'s python3-{err.name}) or pip install {err.name}', file=sys.stderr)
+        return 2
     except (OSError, ValueError, KeyError) as err:
         print(f'ERROR: predict: {law} cannot be read as a law ({err})', file=sys.stderr)
         return 2

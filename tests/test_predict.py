@@ -140,3 +140,12 @@ def test_bad_arguments_get_one_line_and_exit_2(law_file, args, word):
     out = predict(*args, law_path=law_file)
     lines = out.stderr.strip().splitlines()
     assert out.returncode == 2 and len(lines) == 1 and lines[0].startswith('ERROR: predict:') and word in lines[0], out.stderr
+
+
+def test_a_python_without_numpy_gets_one_line_naming_it(law_file):
+    # the python3 that pyenv or a virtualenv puts first on the path may lack the field's packages
+    hide_numpy = "import sys; sys.modules['numpy'] = None; from analysis.predict import main; sys.exit(main())"
+    out = subprocess.run(['/usr/bin/python3', '-c', hide_numpy, 'eta=20', 'kappa=3e5', 'I=0.05', f'--law={law_file}'],
+                         cwd=REPO, capture_output=True, text=True, timeout=60)
+    lines = out.stderr.strip().splitlines()
+    assert out.returncode == 2 and len(lines) == 1 and 'numpy is not installed' in lines[0], out.stderr
