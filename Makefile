@@ -320,7 +320,7 @@ define figures_recipe
 	  --law $(RESULTS)/law.json --collapse $(RESULTS)/collapse.json --points $(RESULTS)/points.csv
 	$(PYTHON) -m analysis.incline_prediction --law $(RESULTS)/law.json --incline $(INCLINE_DIR) --out $(RESULTS)/incline_prediction.json --figure $(RESULTS)/figures
 	$(PYTHON) -m analysis.snapshots bands $(SHEAR_DIR) $(RESULTS)/figures
-	$(PYTHON) -m analysis.rigid_limit $(RESULTS)/points.csv --out $(RESULTS)/rigid_limit.json --figure $(RESULTS)/figures
+	$(PYTHON) -m analysis.rigid_limit $(RESULTS)/points.csv --law $(RESULTS)/law.json --out $(RESULTS)/rigid_limit.json --figure $(RESULTS)/figures
 	touch $(RESULTS)/figures/.done
 endef
 define report_recipe

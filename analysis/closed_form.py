@@ -106,6 +106,16 @@ def measured_state(row):
     return float(row['I']) / np.sqrt(s), float(row['eta']) / s, float(row['kappa']) / s
 
 
+def at_nominal_state(law, model, row):
+    """The row's value moved from its measured state to its nominal (I, eta, kappa) along the fitted form (law:
+    closed_form[model]): y + f(nominal) - f(measured). For an analysis that compares points at the same nominal state
+    (the rigid limit's series in kappa); the shift is the form's local slope times a few % of state, well inside the
+    form's accuracy."""
+    f, p = MODELS[model]['f'], np.array(law['params'])
+    nominal = (float(row['I']), float(row['eta']), float(row['kappa']))
+    return float(row[model]) + float(f(p, *nominal) - f(p, *measured_state(row)))
+
+
 def fit(points, model):
     """points: [{'I', 'eta', 'kappa', 'mu', 'mu_err', 'nu', 'nu_err'}, optionally 'syy_over_P'] (the fitted ones),
     each placed at its measured_state; model 'mu' or 'nu'.

@@ -452,7 +452,8 @@ def rigid_limit_section(path):
              f"Each (η, I) measured at three stiffnesses or more, up to κ = {doc['stiffest']:g}: {doc['form']} "
              f"(β = {sat['beta']:.2f} ± {sat['beta_err']:.2f}, χ²/dof = {sat['chi2']:.1f}/{sat['dof']}, p = {sat['p_value']:.2g}) "
              f"against a power law without a limit, μ* = C (κ/1e4)^−α per series (χ²/dof = {doc['power']['chi2']:.1f}/"
-             f"{doc['power']['dof']}, p = {doc['power']['p_value']:.2g}). Verdict: {doc['verdict']}.", '',
+             f"{doc['power']['dof']}, p = {doc['power']['p_value']:.2g}). Each μ* is read at its "
+             f"{doc.get('read_at', 'measured state')}. Verdict: {doc['verdict']}.", '',
              '| η | I | κ measured | μ* at the stiffest | μ*∞ (β shared) | μ*∞, β (its own: 4 κ or more) | '
              'local slopes d ln μ*/d ln κ (softest first) |', '|---|---|---|---|---|---|---|']
     for r in doc['series']:

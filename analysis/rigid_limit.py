@@ -11,7 +11,8 @@ each mu_inf against its error and against the cohesionless value. The local slop
 neighbouring stiffnesses show the same without a model: a saturating series has slopes falling towards zero.
 A series measured at four stiffnesses or more is also fitted with a beta of its own (one beta for all need not hold:
 strong cohesion may approach its limit at another rate). Writes rigid_limit.json and the figure rigid_limit (mu* against (kappa/1e4)^-beta, one panel per I).
-Usage: python3 -m analysis.rigid_limit POINTS.csv --out rigid_limit.json [--figure DIR]
+Each mu* is read at its nominal (I, eta, kappa) when law.json's closed form is given (series_of).
+Usage: python3 -m analysis.rigid_limit POINTS.csv --out rigid_limit.json [--law law.json] [--figure DIR]
 """
 import argparse
 import json
@@ -21,6 +22,7 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import least_squares
 
+from analysis.closed_form import at_nominal_state
 from analysis.law import read_point_rows
 from analysis.weighted_fit import scaled_covariance
 from common.run_io import atomic_write_text
@@ -30,12 +32,15 @@ STIFFEST = 1e6  # a series must reach at least this stiffness
 MIN_KAPPAS = 3
 
 
-def series_of(path):
+def series_of(path, form=None):
     """{(eta, I): [(kappa, mu, mu_err), ...] sorted by kappa} of points.csv's steady, homogeneous points, for the
-    (eta, I) measured at MIN_KAPPAS stiffnesses up to STIFFEST at least"""
+    (eta, I) measured at MIN_KAPPAS stiffnesses up to STIFFEST at least. With the closed form (law.json's
+    closed_form['mu']), each mu* is read at its nominal state (closed_form.at_nominal_state): a cell whose <syy> sat
+    a few % above P flowed at a smaller I, eta and kappa, and the stiff cells, still dilating, sit above P most."""
     series = {}
     for r in read_point_rows(path, 'usable'):
-        series.setdefault((float(r['eta']), float(r['I'])), []).append((float(r['kappa']), float(r['mu']), float(r['mu_err'])))
+        mu = at_nominal_state(form, 'mu', r) if form else float(r['mu'])
+        series.setdefault((float(r['eta']), float(r['I'])), []).append((float(r['kappa']), mu, float(r['mu_err'])))
     return {k: sorted(v) for k, v in series.items()
             if len({p[0] for p in v}) >= MIN_KAPPAS and max(p[0] for p in v) >= STIFFEST}
 
@@ -199,14 +204,17 @@ def main(argv=None):
     ap.add_argument('points')
     ap.add_argument('--out', required=True)
     ap.add_argument('--figure', default=None, help='a directory for the figure')
+    ap.add_argument('--law', default=None, help="law.json: its closed form reads each point at its nominal state")
     a = ap.parse_args(argv)
-    series = series_of(a.points)
+    form = (json.loads(open(a.law).read()).get('closed_form') or {}).get('mu') if a.law else None
+    series = series_of(a.points, form)
     if len(series) < 2:  # a small campaign (make quick): said, not failed
         error = f'{len(series)} series of {MIN_KAPPAS} stiffnesses or more up to {STIFFEST:g} in {a.points}: too few'
         atomic_write_text(a.out, json.dumps({'error': error}) + '\n')
         print(f'rigid_limit: {error}')
         return
-    result = analyse(series)
+    result = {**analyse(series), 'read_at': 'nominal state (each mu* moved from its measured <syy> along the closed form)'
+              if form else 'measured state (no closed form given)'}
     atomic_write_text(a.out, json.dumps(result, indent=1) + '\n')
     print(result['verdict'])
     for r in result['series']:

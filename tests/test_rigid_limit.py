@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from analysis import rigid_limit
+from analysis.closed_form import mu_model
 
 KAPPAS = (1e4, 1e5, 1e6, 1e7)
 
@@ -72,3 +73,28 @@ def test_too_few_stiffnesses_is_said_not_failed(tmp_path):
         f.write('eta,kappa,I,mu,mu_err,steady,homogeneous\n10,1e4,0.1,0.6,0.01,1,1\n')
     rigid_limit.main([str(tmp_path / 'points.csv'), '--out', str(tmp_path / 'r.json')])
     assert 'too few' in json.loads((tmp_path / 'r.json').read_text())['error']
+
+
+def test_points_measured_above_P_are_compared_at_their_nominal_state(tmp_path):
+    # a cell whose <syy> sat at s P flowed at I/sqrt(s), eta/s, kappa/s: points drawn there from a known form, the
+    # stiffest furthest above P (as the dilating kappa = 1e7 cells), are read back at their nominal state
+    p = [0.27, 1.4, -1.5, 0.004, 0.045, 0.06, 0.5, 0.4, 0.7, 1.0]
+    over = {1e4: 1.0, 1e5: 1.01, 1e6: 1.02, 1e7: 1.05}
+    with open(tmp_path / 'points.csv', 'w', newline='') as f:
+        w = csv.DictWriter(f, ['eta', 'kappa', 'I', 'mu', 'mu_err', 'syy_over_P', 'steady', 'homogeneous'])
+        w.writeheader()
+        for eta in (10, 70):
+            for I in (0.025, 0.2):
+                for k, s in over.items():
+                    w.writerow({'eta': eta, 'kappa': k, 'I': I, 'mu': mu_model(p, I / np.sqrt(s), eta / s, k / s),
+                                'mu_err': 0.002, 'syy_over_P': s, 'steady': 1, 'homogeneous': 1})
+    (tmp_path / 'law.json').write_text(json.dumps({'closed_form': {'mu': {'params': p}}}))
+    for law, read_at in ((['--law', str(tmp_path / 'law.json')], 'nominal'), ([], 'measured')):
+        rigid_limit.main([str(tmp_path / 'points.csv'), '--out', str(tmp_path / 'r.json'), *law])
+        r = json.loads((tmp_path / 'r.json').read_text())
+        assert r['read_at'].startswith(read_at)
+        shift = [m - mu_model(p, s['I'], s['eta'], k) for s in r['series'] for k, m in zip(s['kappas'], s['mu'])]
+        if law:
+            assert np.max(np.abs(shift)) < 1e-12
+        else:  # at 1.05 P the stiff strong-cohesion points read up to several errors low
+            assert np.min(shift) < -2 * 0.002
