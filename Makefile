@@ -278,14 +278,14 @@ shear_args = I=$(call shear_I,$*) eta=$(call shear_eta,$*) kappa=$(call shear_ka
   target_error=$(call replica_tol,$(TOL_ABS)) min_window_strain=$(MIN_WINDOW) max_steps=$(MAX_STEPS) \
   $(call compress_arg,$(call shear_kappa,$*)) $(SHEAR_OPTS) out=$(@D)
 $(SHEAR_DIR)/%/summary.json: | plugin check-vars
-	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
+	@{ $(restored); } || { $(known_failure); } || { $(started); echo "bin/yade -n -x yade_scripts/plane_shear.py $(shear_args)"; \
 	  $(call launch,cf-shear-$(subst /,-,$*),$(SLURM_TIME_SHEAR),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/plane_shear.py $(shear_args)) \
 	  || $(failed); }
 	$(call progress,$(SHEAR_RUNS))
 
 incline_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$*)) H=$(H) L=$(LENGTH) kappa=$(KAPPA_INCLINE)
 $(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugin check-vars
-	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
+	@{ $(restored); } || { $(known_failure); } || { $(started); echo "bin/yade -n -x yade_scripts/incline.py $(incline_args) duration=$(DURATION) ..."; \
 	  $(call launch,cf-incline-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
 	    $(incline_args) duration=$(DURATION) transient=$(TRANSIENT_TIME) $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(INCLINE_RUNS))
@@ -294,7 +294,7 @@ $(INCLINE_DIR)/steady_%_t$(DURATION)_from$(TRANSIENT_TIME)/summary.json: | plugi
 ramp_args = $(subst _theta, theta=,$(patsubst Bo%,Bo=%,$(firstword $(subst _rate, ,$*)))) H=$(H) L=$(LENGTH) \
   kappa=$(KAPPA_INCLINE) ramp_rate=$(lastword $(subst _rate, ,$*))
 $(INCLINE_DIR)/ramp_%_from$(RAMP_TRANSIENT)/summary.json: | plugin check-vars
-	@$(restored) || $(known_failure) || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
+	@{ $(restored); } || { $(known_failure); } || { $(started); echo "bin/yade -n -x yade_scripts/incline.py protocol=ramp $(ramp_args) ..."; \
 	  $(call launch,cf-ramp-$*,$(SLURM_TIME_INCLINE),OMP_NUM_THREADS=1 bin/yade -j 1 -n -x yade_scripts/incline.py \
 	    protocol=ramp $(ramp_args) transient=$(RAMP_TRANSIENT) duration=1e5 $(INCLINE_OPTS) out=$(@D)) || $(failed); }
 	$(call progress,$(RAMP_RUNS))
