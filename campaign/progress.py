@@ -22,9 +22,10 @@ def failed_runs(summaries):
     return [Path(s).parent for s in summaries if not Path(s).exists() and (Path(s).parent / 'failed.json').exists()]
 
 
-def progress_line(results, summaries, now=None, jobs=1):
+def progress_line(results, summaries, now=None, jobs=1, list_failed=True):
     """The line for a campaign whose runs finish as the listed summary.json files appear. The estimate
-    assumes each remaining run costs the mean wall time of the finished ones, `jobs` at a time."""
+    assumes each remaining run costs the mean wall time of the finished ones, `jobs` at a time. list_failed: each
+    failed run and why on a line of its own (the campaign's last word; after each run, the count alone)."""
     now = time.time() if now is None else now
     started_file = Path(results) / '.started'
     started = float(started_file.read_text()) if started_file.exists() else now
@@ -38,7 +39,7 @@ def progress_line(results, summaries, now=None, jobs=1):
         line += f', {len(failed)} failed'
     if walls and left:
         line += f', remaining ~{sum(walls) / len(walls) * left / jobs / 60:.1f} min (estimate, {jobs} at a time)'
-    for run, why in failed:
+    for run, why in failed if list_failed else ():
         line += f"\n  failed: {run}: {why.get('error', '?')}"
     return line
 
@@ -72,7 +73,9 @@ if __name__ == '__main__':
             print(line, flush=True)
     if not args:
         sys.exit(__doc__)
-    print(progress_line(args[0], args[1:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS'))), flush=True)
+    # after each run the count of failures; the campaign's last line lists them (a failed run said why as it failed)
+    print(progress_line(args[0], args[1:], jobs=parallel_jobs(os.environ.get('MAKEFLAGS')), list_failed=fail_if_failed),
+          flush=True)
     failed = failed_runs(args[1:]) if fail_if_failed else []
     if failed:
         sys.exit(f'{len(failed)} point(s) failed (their failed.json and the report\'s Failed runs say why; '

@@ -19,7 +19,8 @@ def test_a_blow_up_leaves_failed_json_and_the_campaign_goes_on_and_lists_it(tmp_
     assert not (failed.parent / 'summary.json').exists()
     assert next(tmp_path.rglob('I0.2_eta0/summary.json')).exists()
     assert 'run failed' in proc.stdout and 'ERROR: unstable run at strain' in proc.stdout  # the log's last lines
-    assert '1 failed' in proc.stdout and 'failed: ' in proc.stdout and 'overlap' in proc.stdout  # the progress line
+    assert '1 failed' in proc.stdout and 'overlap' in proc.stdout  # the progress line
+    assert proc.stdout.count('  failed: ') == 1  # listed with its cause once, on the campaign's last line
     report = tmp_path / 'report.md'
     shear = next(tmp_path.glob('shear_*'))
     subprocess.run(['/usr/bin/python3', '-m', 'analysis.report', '--results', str(tmp_path), '--shear', str(shear),
