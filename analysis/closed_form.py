@@ -32,6 +32,9 @@ model's own error: the relative rms of the leave-one-out predictions. Points hel
 stiffnesses between the grid's) are predicted and reported. Written into law.json ('closed_form') by analysis.law;
 analysis.predict reads it from there.
 """
+import json
+from pathlib import Path
+
 import numpy as np
 from scipy.optimize import least_squares
 
@@ -104,6 +107,11 @@ def measured_state(row):
     s = float(row.get('syy_over_P') or 1.0)
     s = s if np.isfinite(s) and s > 0 else 1.0
     return float(row['I']) / np.sqrt(s), float(row['eta']) / s, float(row['kappa']) / s
+
+
+def read(law_path):
+    """law.json's closed form: {} where it holds none, {'error': ...} where the fit was not made."""
+    return json.loads(Path(law_path).read_text()).get('closed_form') or {}
 
 
 def at_nominal_state(law, model, row):

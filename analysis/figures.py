@@ -243,8 +243,8 @@ def law_on_x(points_csv, law_path, out_dir):
     """The measured excess of every cohesive point (steady, homogeneous) over the closed form's cohesionless part and
     step, against the form's x, beside the form's excess at LAW_ON_X_I; mu* and nu (analysis.closed_form). Each point
     at its measured state, as the form is fitted (closed_form.measured_state); coloured by its nominal kappa and I."""
-    from analysis.closed_form import MODELS, measured_state, strength
-    form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
+    from analysis.closed_form import MODELS, measured_state, read, strength
+    form = read(law_path)
     if 'mu' not in form:
         return None
     rows = sorted((r for r in read_point_rows(points_csv, 'usable') if float(r['eta']) > 0),

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.closed_form import mu_model
+from analysis.closed_form import mu_model, read as read_closed_form
 from common.run_io import atomic_write_text, read_csv, series_file
 
 I_MAX = 0.6  # above it no steady flow is sought (the law is measured to I = 0.3; mu* bends over above)
@@ -174,7 +174,7 @@ def main(argv=None):
     ap.add_argument('--out')
     ap.add_argument('--figure')
     args = ap.parse_args(argv)
-    law = json.loads(Path(args.law).read_text()).get('closed_form') or {}
+    law = read_closed_form(args.law)
     if 'mu' not in law:
         print(f"no closed form in {args.law} ({law.get('error', 'made before it')}): no incline prediction")
         if args.out:

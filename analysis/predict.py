@@ -43,11 +43,10 @@ def where(domain, I, eta, kappa):
 
 def predict(I, eta, kappa, law_path=DEFAULT_LAW):
     """{'mu', 'mu_err', 'nu', 'nu_err', 'domain'} at (I, eta, kappa) from law.json's closed form."""
-    from analysis.closed_form import evaluate
-    law = json.loads(Path(law_path).read_text())
-    form = law.get('closed_form')
-    if not form or 'mu' not in form:
-        raise BadInput(f'predict: {law_path} holds no closed form ({(form or {}).get("error", "made before it")}): '
+    from analysis.closed_form import evaluate, read
+    form = read(law_path)
+    if 'mu' not in form:
+        raise BadInput(f'predict: {law_path} holds no closed form ({form.get("error", "made before it")}): '
                        'remake it with make law')
     mu, mu_err = evaluate(form['mu'], 'mu', I, eta, kappa)
     nu, nu_err = evaluate(form['nu'], 'nu', I, eta, kappa)

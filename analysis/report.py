@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.closed_form import MODELS, evaluate
+from analysis.closed_form import MODELS, evaluate, read as read_closed_form
 from analysis.figures import load_incline
 from common.homogeneity import read_profiles, windowed_index
 from common.incline_profiles import stopped_at
@@ -354,7 +354,7 @@ def closed_form_section(law_path):
     """The law as one closed form, read from law.json (analysis.closed_form): the form, its parameters, the fit's
     quality and the held-out predictions."""
     try:
-        form = json.loads(Path(law_path).read_text()).get('closed_form') or {}
+        form = read_closed_form(law_path)
     except (OSError, ValueError):
         return []
     if 'mu' not in form:

@@ -22,7 +22,7 @@ import numpy as np
 from scipy import stats
 from scipy.optimize import least_squares
 
-from analysis.closed_form import at_nominal_state
+from analysis.closed_form import at_nominal_state, read as read_closed_form
 from analysis.law import read_point_rows
 from analysis.weighted_fit import scaled_covariance
 from common.run_io import atomic_write_text
@@ -206,7 +206,7 @@ def main(argv=None):
     ap.add_argument('--figure', default=None, help='a directory for the figure')
     ap.add_argument('--law', default=None, help="law.json: its closed form reads each point at its nominal state")
     a = ap.parse_args(argv)
-    form = (json.loads(open(a.law).read()).get('closed_form') or {}).get('mu') if a.law else None
+    form = read_closed_form(a.law).get('mu') if a.law else None
     series = series_of(a.points, form)
     if len(series) < 2:  # a small campaign (make quick): said, not failed
         error = f'{len(series)} series of {MIN_KAPPAS} stiffnesses or more up to {STIFFEST:g} in {a.points}: too few'
