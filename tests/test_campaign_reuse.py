@@ -16,6 +16,7 @@ def test_a_run_restored_from_reuse_starts_no_yade(tmp_path):
     again = subprocess.run(MAKE + [f'RESULTS={fresh}', f'REUSE={committed}'] + POINT, cwd=REPO, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0 and 'restored' in again.stdout, again.stdout[-2000:] + again.stderr[-2000:]
     assert 'bin/yade' not in again.stdout  # the run's command is echoed only when it starts
+    assert '1/1 runs done' in again.stdout
     restored = fresh / run.relative_to(committed)
     assert not restored.with_suffix('.log').exists()  # a started run appends to its log
     for f in ('summary.json', 'timeseries.csv'):
